@@ -1,0 +1,14 @@
+# Warnings are errors everywhere; sanitizers and fuzzing are build options.
+add_compile_options(-Wall -Wextra -Wpedantic -Werror -Wnon-virtual-dtor -Wshadow=local)
+if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  # -Wshadow=local is GCC's; clang spells it differently.
+  add_compile_options(-Wno-unknown-warning-option)
+endif()
+if(HES_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined
+                      -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(HES_FUZZ AND NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  message(FATAL_ERROR "HES_FUZZ needs clang (libFuzzer)")
+endif()

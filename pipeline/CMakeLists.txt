@@ -1,0 +1,1 @@
+# libpipeline and the stage plugins arrive with the Pipeline issues.

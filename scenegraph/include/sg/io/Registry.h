@@ -1,0 +1,83 @@
+#pragma once
+
+#include <filesystem>
+#include <mutex>
+#include <string>
+#include <vector>
+
+#include "sg/core/ref_ptr.h"
+#include "sg/io/Options.h"
+#include "sg/io/Plugin.h"
+#include "sg/io/ReadResult.h"
+#include "sg/io/ReaderWriter.h"
+
+namespace sg {
+
+class Node;
+class Image;
+class Object;
+
+struct PluginRecord {
+  std::string name;
+  HesPluginKind kind = HES_PLUGIN_READER_WRITER;
+  std::vector<std::string> handles;
+  std::string description;
+  std::filesystem::path path;  // empty for a plugin registered in code
+  sg::Object* (*create)() = nullptr;
+  ref_ptr<Object> instance;  // reader/writers: the one instance the registry uses
+};
+
+// Finds, loads and dispatches to plugins. A default registry exists (instance()); tests make
+// their own with chosen folders. Plugins are loaded once, on first use, from the folders of
+// searchFolders() in order; the first plugin of a name wins.
+class Registry {
+ public:
+  // Folders from HES_PLUGIN_PATH (absolute only), then beside the installed libsg, then the
+  // build tree's plugin folder.
+  Registry();
+  explicit Registry(std::vector<std::filesystem::path> folders);
+  ~Registry();
+  Registry(const Registry&) = delete;
+  Registry& operator=(const Registry&) = delete;
+
+  static Registry& instance();
+  static std::vector<std::filesystem::path> defaultSearchFolders();
+
+  const std::vector<std::filesystem::path>& searchFolders() const { return folders_; }
+
+  // Registers an object made in code (tests, static builds) ahead of those found on disk.
+  void addReaderWriter(const std::string& name, ref_ptr<ReaderWriter> readerWriter);
+
+  const std::vector<PluginRecord>& plugins();
+  // Plugins that were found but refused (another ABI version, no entry point, failed dlopen).
+  const std::vector<std::string>& problems();
+
+  const PluginRecord* findPlugin(HesPluginKind kind, const std::string& handled);
+  ReaderWriter* findReaderWriter(const std::string& extension, bool forWriting, bool forImages);
+
+  NodeResult readNode(const std::filesystem::path& file, const Options& options = {});
+  ImageResult readImage(const std::filesystem::path& file, const Options& options = {});
+  WriteResult writeNode(const Node& node, const std::filesystem::path& file,
+                        const Options& options = {});
+  WriteResult writeImage(const Image& image, const std::filesystem::path& file,
+                         const Options& options = {});
+
+  // The "nothing handles this" text: the folders searched and the plugins found in them.
+  std::string describeSearch() const;
+
+ private:
+  void ensureLoaded();
+  void loadFolder(const std::filesystem::path& folder);
+  void loadLibrary(const std::filesystem::path& file);
+
+  std::vector<std::filesystem::path> folders_;
+  std::vector<PluginRecord> plugins_;
+  std::vector<std::string> problems_;
+  bool loaded_ = false;
+  std::recursive_mutex mutex_;
+};
+
+// Lower-case extension of a path without the dot ("liver.PLY" -> "ply").
+std::string extensionOf(const std::filesystem::path& file);
+
+}  // namespace sg

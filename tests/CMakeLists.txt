@@ -1,0 +1,28 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# Where the real scans live: ../shared/data beside the checkout (CI has it there too).
+get_filename_component(HES_SHARED_DATA "${CMAKE_SOURCE_DIR}/../shared/data" ABSOLUTE)
+set(HES_TEST_ENV
+  "HES_SHARED_DATA=${HES_SHARED_DATA}"
+  "HES_SOURCE_DIR=${CMAKE_SOURCE_DIR}"
+  "HES_BIN_DIR=${CMAKE_BINARY_DIR}/bin"
+  "OSG_OPTIMIZER=OFF")
+
+# hes_add_test(NAME SOURCES <files> [LIBRARIES <targets>])
+function(hes_add_test NAME)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBRARIES" ${ARGN})
+  add_executable(${NAME} ${ARG_SOURCES})
+  target_link_libraries(${NAME} PRIVATE sg GTest::gtest GTest::gtest_main hes_test_support
+                                        ${ARG_LIBRARIES})
+  gtest_discover_tests(${NAME} DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "${HES_TEST_ENV}")
+endfunction()
+
+add_subdirectory(support)
+file(GLOB test_dirs LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/*)
+foreach(dir ${test_dirs})
+  get_filename_component(leaf ${dir} NAME)
+  if(IS_DIRECTORY ${dir} AND EXISTS ${dir}/CMakeLists.txt AND NOT leaf STREQUAL "support")
+    add_subdirectory(${dir})
+  endif()
+endforeach()
