@@ -12,3 +12,7 @@ endif()
 if(HES_FUZZ AND NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   message(FATAL_ERROR "HES_FUZZ needs clang (libFuzzer)")
 endif()
+if(HES_FUZZ)
+  # Coverage instrumentation for libFuzzer in all code; only the fuzz executables link its main.
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()

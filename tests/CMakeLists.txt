@@ -3,11 +3,8 @@ include(GoogleTest)
 
 # Where the real scans live: ../shared/data beside the checkout (CI has it there too).
 get_filename_component(HES_SHARED_DATA "${CMAKE_SOURCE_DIR}/../shared/data" ABSOLUTE)
-set(HES_TEST_ENV
-  "HES_SHARED_DATA=${HES_SHARED_DATA}"
-  "HES_SOURCE_DIR=${CMAKE_SOURCE_DIR}"
-  "HES_BIN_DIR=${CMAKE_BINARY_DIR}/bin"
-  "OSG_OPTIMIZER=OFF")
+# Test binaries know these folders (compiled into hes_test_support); HES_SHARED_DATA,
+# HES_SOURCE_DIR and HES_BIN_DIR in the environment override them.
 
 # hes_add_test(NAME SOURCES <files> [LIBRARIES <targets>])
 function(hes_add_test NAME)
@@ -15,7 +12,7 @@ function(hes_add_test NAME)
   add_executable(${NAME} ${ARG_SOURCES})
   target_link_libraries(${NAME} PRIVATE sg GTest::gtest GTest::gtest_main hes_test_support
                                         ${ARG_LIBRARIES})
-  gtest_discover_tests(${NAME} DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "${HES_TEST_ENV}")
+  gtest_discover_tests(${NAME} DISCOVERY_TIMEOUT 60)
 endfunction()
 
 add_subdirectory(support)

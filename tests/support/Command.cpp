@@ -34,8 +34,10 @@ CommandResult run(const std::string& program, const std::vector<std::string>& ar
   argv.push_back(nullptr);
 
   std::vector<std::string> envStrings;
+  // osgconv restructures what it writes unless told not to; the oracle must not.
+  envStrings.emplace_back("OSG_OPTIMIZER=OFF");
   for (char** e = environ; *e; ++e)
-    envStrings.emplace_back(*e);
+    if (std::strncmp(*e, "OSG_OPTIMIZER=", 14) != 0) envStrings.emplace_back(*e);
   envStrings.insert(envStrings.end(), extraEnv.begin(), extraEnv.end());
   std::vector<char*> envp;
   for (auto& e : envStrings)

@@ -20,13 +20,13 @@ fs::path fromEnv(const char* name, const fs::path& fallback) {
 }  // namespace
 
 fs::path sharedData() {
-  return fromEnv("HES_SHARED_DATA", fs::path("../shared/data"));
+  return fromEnv("HES_SHARED_DATA", HES_DEFAULT_SHARED_DATA);
 }
 fs::path sourceDir() {
-  return fromEnv("HES_SOURCE_DIR", fs::current_path());
+  return fromEnv("HES_SOURCE_DIR", HES_DEFAULT_SOURCE_DIR);
 }
 fs::path binDir() {
-  return fromEnv("HES_BIN_DIR", fs::current_path());
+  return fromEnv("HES_BIN_DIR", HES_DEFAULT_BIN_DIR);
 }
 
 TempDir::TempDir() {

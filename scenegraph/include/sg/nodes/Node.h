@@ -6,10 +6,9 @@
 #include "sg/core/Inherit.h"
 #include "sg/core/Object.h"
 #include "sg/core/ref_ptr.h"
+#include "sg/state/StateSet.h"
 
 namespace sg {
-
-class StateSet;
 
 // Kept thin on purpose (the lesson of OpenSceneGraph's fat osg::Node): a name, a mask and an
 // optional state set. Behaviour lives in visitors.

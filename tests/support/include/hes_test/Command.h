@@ -11,7 +11,8 @@ struct CommandResult {
   std::string err;  // stderr
 };
 
-// Runs a program with arguments (no shell), capturing both streams.
+// Runs a program with arguments (no shell), capturing both streams. OSG_OPTIMIZER=OFF is
+// always set for the child; `extraEnv` entries (NAME=VALUE) are added after the inherited ones.
 CommandResult run(const std::string& program, const std::vector<std::string>& args,
                   const std::vector<std::string>& extraEnv = {});
 
