@@ -107,3 +107,36 @@ TEST(StateSet, UniformsAreReplacedByName) {
 }
 
 }  // namespace
+
+#include "sg/visitors/GeometryInstances.h"
+
+namespace {
+
+TEST(GeometryInstances, CarryTheAccumulatedMatrixOfEveryOccurrence) {
+  auto quad = unitQuad();
+  auto root = sg::Group::create();
+  auto outer = sg::Transform::create();
+  outer->matrix = glm::translate(glm::dmat4(1.0), glm::dvec3(1, 0, 0));
+  auto inner = sg::Transform::create();
+  inner->matrix = glm::scale(glm::dmat4(1.0), glm::dvec3(3.0));
+  inner->addChild(quad);
+  outer->addChild(inner);
+  root->addChild(outer);
+  root->addChild(quad);  // shared: appears twice
+  const auto instances = sg::collectGeometryInstances(*root);
+  ASSERT_EQ(instances.size(), 2u);
+  EXPECT_EQ(instances[0].geometry, quad.get());
+  const glm::dvec4 p = instances[0].matrix * glm::dvec4(1, 1, 0, 1);
+  EXPECT_DOUBLE_EQ(p.x, 4.0);
+  EXPECT_DOUBLE_EQ(p.y, 3.0);
+  EXPECT_EQ(instances[1].matrix, glm::dmat4(1.0));
+}
+
+TEST(GeometryInstances, NormalMatrixKeepsNormalsPerpendicularUnderNonUniformScale) {
+  const glm::dmat4 m = glm::scale(glm::dmat4(1.0), glm::dvec3(1, 4, 1));
+  const glm::dvec3 tangent = glm::dmat3(m) * glm::dvec3(1, 1, 0);
+  const glm::dvec3 normal = sg::normalMatrix(m) * glm::dvec3(1, -1, 0);
+  EXPECT_NEAR(glm::dot(tangent, normal), 0.0, 1e-12);
+}
+
+}  // namespace

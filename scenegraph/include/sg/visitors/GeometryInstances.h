@@ -1,0 +1,41 @@
+#pragma once
+
+#include <glm/glm.hpp>
+#include <vector>
+
+#include "sg/core/ConstVisitor.h"
+#include "sg/nodes/Geometry.h"
+
+namespace sg {
+
+// A geometry as it appears in a scene: one occurrence of it and the matrix from its local
+// coordinates to the root's. A geometry shared under two transforms appears twice.
+struct GeometryInstance {
+  const Geometry* geometry = nullptr;
+  glm::dmat4 matrix{1.0};
+};
+
+// Every geometry under a node, in traversal order, with its accumulated transform. Writers of
+// single-mesh formats (PLY, STL) flatten a scene with it.
+class GeometryInstanceVisitor : public ConstVisitor {
+ public:
+  using ConstVisitor::apply;
+  using ConstVisitor::ConstVisitor;
+
+  void apply(const Group& group) override;
+  void apply(const Transform& transform) override;
+  void apply(const Geometry& geometry) override;
+
+  std::vector<GeometryInstance> instances;
+
+ private:
+  glm::dmat4 matrix_{1.0};
+};
+
+std::vector<GeometryInstance> collectGeometryInstances(
+    const Node& node, TraversalMode mode = TraversalMode::ActiveChildren);
+
+// The matrix that carries normals with `matrix`: the inverse transpose of its upper 3x3.
+glm::dmat3 normalMatrix(const glm::dmat4& matrix);
+
+}  // namespace sg
