@@ -5,6 +5,8 @@ target_include_directories(sg PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(sg PUBLIC glm::glm Threads::Threads PRIVATE ${CMAKE_DL_LIBS})
+# The public headers need C++20; exported, so out-of-tree plugins get it from HES::sg.
+target_compile_features(sg PUBLIC cxx_std_20)
 target_compile_definitions(sg PRIVATE
   HES_BUILD_PLUGIN_DIR="${HES_BUILD_PLUGIN_DIR}"
   HES_PLUGIN_SUBDIR="${HES_PLUGIN_SUBDIR_FROM_LIB}")

@@ -8,10 +8,14 @@ namespace sg {
 
 class Geometry;
 
-// Vertex normals as osgUtil::SmoothingVisitor (OpenSceneGraph 3.6.5) computes them.
-// With a crease angle of pi: area-weighted face normals summed over vertices welded by exact
-// position. With a smaller angle: vertices are first split wherever the faces meeting at an
-// edge differ by more than the angle, so hard edges stay hard.
+// Vertex normals as osgUtil::SmoothingVisitor (OpenSceneGraph 3.6.5) computes them, to the bit.
+// Crease angle exactly pi: area-weighted face normals summed over vertices welded by exact
+// position, then normalised; only the normal array changes (and a geometry without surface
+// primitives is left alone). Any other angle: vertices are split wherever the faces at a vertex
+// differ from its normal by more than half the angle, every per-vertex array (colours, tangents,
+// texture coordinates) gets the copies appended, each primitive set with triangles becomes an
+// indexed triangle list, and normals are unit face normals summed per vertex index.
+// Triangles with an index past the vertex array are ignored.
 class SmoothingVisitor : public Visitor {
  public:
   explicit SmoothingVisitor(double creaseAngle = std::numbers::pi)
@@ -24,6 +28,7 @@ class SmoothingVisitor : public Visitor {
   double creaseAngle;
 };
 
+// What the visitor does to one geometry (osgUtil::SmoothingVisitor::smooth).
 void smooth(Geometry& geometry, double creaseAngle = std::numbers::pi);
 
 }  // namespace sg
