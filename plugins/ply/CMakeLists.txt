@@ -1,0 +1,11 @@
+hes_add_plugin(ply
+  SOURCES
+    PlyAsciiCursor.cpp
+    PlyBinaryCursor.cpp
+    PlyHeader.cpp
+    PlyMeshCollector.cpp
+    PlyReader.cpp
+    PlyReaderWriter.cpp
+    PlyScalarType.cpp
+    PlyVertexLayout.cpp
+    PlyWriter.cpp)
