@@ -3,7 +3,7 @@ hes_add_plugin(ply
     PlyAsciiCursor.cpp
     PlyBinaryCursor.cpp
     PlyHeader.cpp
-    PlyMeshCollector.cpp
+    PlyMesh.cpp
     PlyReader.cpp
     PlyReaderWriter.cpp
     PlyScalarType.cpp

@@ -117,9 +117,7 @@ std::string PlyWriter::encode(const PlyMesh& mesh, std::string& error) const {
 sg::WriteResult writePly(const sg::Node& node, const std::filesystem::path& file,
                          const sg::Options& options) {
   try {
-    PlyMeshCollector collector;
-    node.accept(collector);
-    auto merged = collector.merge();
+    auto merged = mergeMesh(node);
     if (auto* why = std::get_if<std::string>(&merged))
       return sg::WriteResult::failure(sg::Diagnostic::inFile(file.string(), *why));
     PlyWriter::Encoding encoding = PlyWriter::Encoding::BinaryLittleEndian;

@@ -3,7 +3,7 @@
 #include <filesystem>
 #include <string>
 
-#include "PlyMeshCollector.h"
+#include "PlyMesh.h"
 #include "sg/io/Options.h"
 #include "sg/io/ReadResult.h"
 

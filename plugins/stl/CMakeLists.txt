@@ -5,4 +5,4 @@ hes_add_plugin(stl SOURCES
   StlBinaryReader.cpp
   StlMeshBuilder.cpp
   StlWriter.cpp
-  StlTriangleCollector.cpp)
+  StlSolids.cpp)

@@ -9,7 +9,7 @@
 
 #include "StlMeshBuilder.h"
 #include "StlReader.h"
-#include "StlTriangleCollector.h"
+#include "StlSolids.h"
 #include "sg/nodes/Node.h"
 
 namespace hes::stl {
@@ -29,7 +29,7 @@ void appendVec3(std::string& out, const glm::vec3& v) {
     appendU32(out, std::bit_cast<std::uint32_t>(v[i]));
 }
 
-std::string binaryStl(const StlTriangleCollector& collected) {
+std::string binaryStl(const StlSolids& collected) {
   std::string out(80, ' ');
   std::memcpy(out.data(), kHeader, sizeof(kHeader) - 1);
   out.reserve(84 + collected.triangleCount * 50);
@@ -66,9 +66,9 @@ std::string solidName(const std::string& name) {
   return clean;
 }
 
-std::string asciiStl(const StlTriangleCollector& collected) {
+std::string asciiStl(const StlSolids& collected) {
   std::string out;
-  auto writeSolid = [&out](const StlTriangleCollector::Solid& solid) {
+  auto writeSolid = [&out](const StlSolids::Solid& solid) {
     const std::string name = solidName(solid.name);
     out += "solid " + name + "\n";
     for (const auto& t : solid.triangles) {
@@ -96,8 +96,7 @@ sg::WriteResult writeStl(const sg::Node& node, const std::filesystem::path& file
                          const sg::Options& options) {
   const std::string name = file.string();
   try {
-    StlTriangleCollector collected;
-    node.accept(collected);
+    const StlSolids collected = collectSolids(node);
     if (collected.problem)
       return sg::WriteResult::failure(
           sg::Diagnostic::inFile(name, "cannot write STL: " + *collected.problem));

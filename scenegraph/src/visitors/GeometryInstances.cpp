@@ -27,7 +27,9 @@ std::vector<GeometryInstance> collectGeometryInstances(const Node& node, Travers
 }
 
 glm::dmat3 normalMatrix(const glm::dmat4& matrix) {
-  return glm::transpose(glm::inverse(glm::dmat3(matrix)));
+  const glm::dmat3 linear(matrix);
+  // A singular matrix has no inverse; normals then simply follow it (and are renormalised).
+  return glm::determinant(linear) != 0.0 ? glm::transpose(glm::inverse(linear)) : linear;
 }
 
 }  // namespace sg

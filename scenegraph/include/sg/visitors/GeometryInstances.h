@@ -35,7 +35,8 @@ class GeometryInstanceVisitor : public ConstVisitor {
 std::vector<GeometryInstance> collectGeometryInstances(
     const Node& node, TraversalMode mode = TraversalMode::ActiveChildren);
 
-// The matrix that carries normals with `matrix`: the inverse transpose of its upper 3x3.
+// The matrix that carries normals with `matrix`: the inverse transpose of its upper 3x3 (the
+// 3x3 itself when it is singular).
 glm::dmat3 normalMatrix(const glm::dmat4& matrix);
 
 }  // namespace sg

@@ -1,10 +1,9 @@
-#include "StlTriangleCollector.h"
+#include "StlSolids.h"
 
 #include <cmath>
 
 #include "sg/nodes/Geometry.h"
-#include "sg/nodes/Group.h"
-#include "sg/nodes/Transform.h"
+#include "sg/visitors/GeometryInstances.h"
 
 namespace hes::stl {
 
@@ -17,26 +16,17 @@ std::string describe(const sg::Geometry& g) {
 }
 }  // namespace
 
-void StlTriangleCollector::apply(const sg::Group& group) {
-  traverse(group);
-}
+namespace {
 
-void StlTriangleCollector::apply(const sg::Transform& transform) {
-  const glm::dmat4 saved = matrix_;
-  matrix_ = matrix_ * transform.matrix;
-  traverse(transform);
-  matrix_ = saved;
-}
-
-void StlTriangleCollector::apply(const sg::Geometry& geometry) {
-  if (problem) return;
-  Solid solid;
+void addSolid(StlSolids& out, const sg::Geometry& geometry, const glm::dmat4& matrix) {
+  std::optional<std::string>& problem = out.problem;
+  StlSolids::Solid solid;
   solid.name = geometry.name;
-  const bool identity = matrix_ == glm::dmat4(1.0);
+  const bool identity = matrix == glm::dmat4(1.0);
   const std::size_t n = geometry.vertices.size();
   auto place = [&](std::uint32_t i) {
     const glm::vec3& v = geometry.vertices[i];
-    return identity ? v : glm::vec3(matrix_ * glm::dvec4(glm::dvec3(v), 1.0));
+    return identity ? v : glm::vec3(matrix * glm::dvec4(glm::dvec3(v), 1.0));
   };
   for (const sg::PrimitiveSet& set : geometry.primitives) {
     sg::forEachTriangle(set, [&](std::uint32_t a, std::uint32_t b, std::uint32_t c) {
@@ -55,8 +45,19 @@ void StlTriangleCollector::apply(const sg::Geometry& geometry) {
     });
   }
   if (problem) return;
-  triangleCount += solid.triangles.size();
-  solids.push_back(std::move(solid));
+  out.triangleCount += solid.triangles.size();
+  out.solids.push_back(std::move(solid));
+}
+
+}  // namespace
+
+StlSolids collectSolids(const sg::Node& node) {
+  StlSolids out;
+  for (const sg::GeometryInstance& instance : sg::collectGeometryInstances(node)) {
+    addSolid(out, *instance.geometry, instance.matrix);
+    if (out.problem) break;
+  }
+  return out;
 }
 
 }  // namespace hes::stl

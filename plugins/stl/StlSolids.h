@@ -6,32 +6,24 @@
 #include <string>
 #include <vector>
 
-#include "sg/core/ConstVisitor.h"
 #include "sg/io/Diagnostic.h"
+#include "sg/nodes/Node.h"
 
 namespace hes::stl {
 
 // Every triangle under a node in the node's coordinates: transforms applied, every primitive
-// mode split into triangles, one entry per geometry (an ASCII solid each).
-class StlTriangleCollector : public sg::ConstVisitor {
- public:
+// mode split into triangles, one solid per geometry (an ASCII solid each).
+struct StlSolids {
   struct Solid {
     std::string name;
     std::vector<std::array<glm::vec3, 3>> triangles;
   };
-
-  using sg::ConstVisitor::apply;
-  void apply(const sg::Group& group) override;
-  void apply(const sg::Transform& transform) override;
-  void apply(const sg::Geometry& geometry) override;
-
   std::vector<Solid> solids;
   std::uint64_t triangleCount = 0;
   // Set at the first geometry that cannot be written (an index past its vertices, a NaN).
   std::optional<std::string> problem;
-
- private:
-  glm::dmat4 matrix_{1.0};
 };
+
+StlSolids collectSolids(const sg::Node& node);
 
 }  // namespace hes::stl

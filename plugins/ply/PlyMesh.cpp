@@ -1,10 +1,9 @@
-#include "PlyMeshCollector.h"
+#include "PlyMesh.h"
 
 #include <limits>
 
 #include "sg/nodes/Geometry.h"
-#include "sg/nodes/Group.h"
-#include "sg/nodes/Transform.h"
+#include "sg/visitors/GeometryInstances.h"
 
 namespace ply {
 
@@ -29,26 +28,12 @@ void append(std::vector<V>& out, const std::vector<V>& values, sg::Binding bindi
 
 }  // namespace
 
-void PlyMeshCollector::apply(const sg::Group& group) {
-  traverse(group);
-}
-
-void PlyMeshCollector::apply(const sg::Transform& transform) {
-  const glm::dmat4 saved = matrix_;
-  matrix_ = matrix_ * transform.matrix;
-  traverse(transform);
-  matrix_ = saved;
-}
-
-void PlyMeshCollector::apply(const sg::Geometry& geometry) {
-  pieces_.push_back({&geometry, matrix_});
-}
-
-std::variant<PlyMesh, std::string> PlyMeshCollector::merge() const {
-  if (pieces_.empty()) return std::string("nothing to write: the scene holds no geometry");
+std::variant<PlyMesh, std::string> mergeMesh(const sg::Node& node) {
+  const std::vector<sg::GeometryInstance> pieces = sg::collectGeometryInstances(node);
+  if (pieces.empty()) return std::string("nothing to write: the scene holds no geometry");
   bool normals = true, colors = true, texCoords = true;
   std::uint64_t total = 0;
-  for (const Piece& piece : pieces_) {
+  for (const sg::GeometryInstance& piece : pieces) {
     const sg::Geometry& g = *piece.geometry;
     if (std::string why = g.validate(); !why.empty()) return "geometry '" + g.name + "': " + why;
     const std::size_t n = g.vertices.size();
@@ -65,17 +50,14 @@ std::variant<PlyMesh, std::string> PlyMeshCollector::merge() const {
 
   PlyMesh mesh;
   mesh.positions.reserve(total);
-  for (const Piece& piece : pieces_) {
+  for (const sg::GeometryInstance& piece : pieces) {
     const sg::Geometry& g = *piece.geometry;
     const std::size_t n = g.vertices.size();
     if (n == 0) continue;
     const auto base = std::uint32_t(mesh.positions.size());
     // Identity is common and kept bit-exact, so a written file reads back equal.
     const bool identity = piece.matrix == glm::dmat4(1.0);
-    // Normals follow the inverse transpose; a singular matrix has none, so they just follow it.
-    const glm::dmat3 linear(piece.matrix);
-    const glm::dmat3 normalMatrix =
-        glm::determinant(linear) != 0.0 ? glm::transpose(glm::inverse(linear)) : linear;
+    const glm::dmat3 normalMatrix = sg::normalMatrix(piece.matrix);
     for (const glm::vec3& v : g.vertices)
       mesh.positions.push_back(identity ? v : glm::vec3(piece.matrix * glm::dvec4(v, 1.0)));
     if (normals) {
