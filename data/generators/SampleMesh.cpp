@@ -85,6 +85,7 @@ Vec3 liverShape(const Vec3& u) {
   z -= 12.0 * std::exp(-std::pow((u[0] - 0.05) / 0.12, 2.0)) *  // the umbilical notch
        std::max(0.0, u[1]);
   y += 10.0 * std::sin(3.0 * u[0]) * taper;
+  z += 45.0 * along * along;  // the left lobe rises toward the spleen
   return {x, y, z};
 }
 
