@@ -16,3 +16,8 @@ install(TARGETS sg EXPORT HESTargets
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
         INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(DIRECTORY include/sg DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+
+# Writes each plugin's manifest at build time (see sg/io/PluginManifest.h).
+add_executable(hes-plugin-manifest tools/PluginManifestTool.cpp)
+target_link_libraries(hes-plugin-manifest PRIVATE sg)
+install(TARGETS hes-plugin-manifest EXPORT HESTargets RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -10,6 +10,7 @@
 #include <system_error>
 
 #include "sg/io/FileIO.h"
+#include "sg/io/PluginManifest.h"
 #include "sg/nodes/Node.h"
 #include "sg/state/Image.h"
 
@@ -59,15 +60,14 @@ fs::path libraryFolder() {
 }
 
 template <class Result>
-Result guarded(const PluginRecord& plugin, const fs::path& file, auto&& call) {
+Result guarded(const std::string& plugin, const fs::path& file, auto&& call) {
   try {
     return call();
   } catch (const std::exception& e) {
     return Result::failure(Diagnostic::inFile(
-        file.string(), "plugin '" + plugin.name + "' failed: " + std::string(e.what())));
+        file.string(), "plugin '" + plugin + "' failed: " + std::string(e.what())));
   } catch (...) {
-    return Result::failure(
-        Diagnostic::inFile(file.string(), "plugin '" + plugin.name + "' failed"));
+    return Result::failure(Diagnostic::inFile(file.string(), "plugin '" + plugin + "' failed"));
   }
 }
 
@@ -126,12 +126,8 @@ void Registry::addReaderWriter(const std::string& name, ref_ptr<ReaderWriter> re
     record.handles.push_back(f.extension);
   record.description = "registered in code";
   record.instance = readerWriter;
+  record.loaded = true;
   plugins_.insert(plugins_.begin(), std::move(record));
-}
-
-const std::vector<PluginRecord>& Registry::plugins() {
-  ensureLoaded();
-  return plugins_;
 }
 
 const std::vector<std::string>& Registry::problems() {
@@ -158,81 +154,160 @@ void Registry::loadFolder(const fs::path& folder) {
   }
   std::sort(files.begin(), files.end());
   for (const auto& f : files)
-    loadLibrary(f);
+    if (!describeFromManifest(f)) loadLibrary(f);
 }
 
-void Registry::loadLibrary(const fs::path& file) {
+bool Registry::describeFromManifest(const fs::path& file) {
+  const fs::path manifestFile = manifestPathFor(file);
+  std::error_code ec;
+  const auto libraryTime = fs::last_write_time(file, ec);
+  if (ec) return false;
+  const auto manifestTime = fs::last_write_time(manifestFile, ec);
+  // A manifest older than its library may describe another build of it: load the library.
+  if (ec || manifestTime < libraryTime) return false;
+  auto bytes = readFileBytes(manifestFile, 1 << 16);
+  if (!std::holds_alternative<std::string>(bytes)) return false;
+  const auto manifest = parseManifest(std::get<std::string>(bytes));
+  if (!manifest || manifest->abiVersion != HES_PLUGIN_ABI_VERSION || !kindName(manifest->kind))
+    return false;  // loading it gives the precise refusal
+  PluginRecord record;
+  record.name = manifest->name;
+  record.kind = HesPluginKind(manifest->kind);
+  record.handles = manifest->handles;
+  record.description = manifest->description;
+  record.path = file;
+  addRecord(std::move(record));
+  return true;
+}
+
+void Registry::addRecord(PluginRecord record) {
+  for (const auto& p : plugins_)
+    if (p.kind == record.kind && p.name == record.name) {
+      problems_.push_back(
+          record.path.string() + ": plugin '" + record.name + "' already loaded from " +
+          (p.path.empty() ? std::string("code") : p.path.string()) + "; this one is ignored");
+      return;
+    }
+  plugins_.push_back(std::move(record));
+}
+
+const HesPluginDescriptor* Registry::openLibrary(const fs::path& file) {
   void* handle = dlopen(file.c_str(), RTLD_NOW | RTLD_LOCAL);
   if (!handle) {
     const char* why = dlerror();
     problems_.push_back(file.string() + ": cannot load: " + (why ? why : "unknown error"));
-    return;
+    return nullptr;
   }
   auto entry = reinterpret_cast<HesPluginEntry>(dlsym(handle, HES_PLUGIN_ENTRY_SYMBOL));
   if (!entry) {
     problems_.push_back(file.string() + ": not a HES plugin (no " HES_PLUGIN_ENTRY_SYMBOL ")");
     dlclose(handle);
-    return;
+    return nullptr;
   }
   const HesPluginDescriptor* d = entry();
   if (!d) {
     problems_.push_back(file.string() + ": returned no descriptor");
-    return;
+    return nullptr;
   }
   if (d->abiVersion != HES_PLUGIN_ABI_VERSION) {
     problems_.push_back(file.string() + ": built for plugin ABI version " +
                         std::to_string(d->abiVersion) + ", this HES uses version " +
                         std::to_string(HES_PLUGIN_ABI_VERSION) + "; rebuild the plugin");
     dlclose(handle);
-    return;
+    return nullptr;
   }
   if (!kindName(d->kind) || !d->name || !d->create) {
     problems_.push_back(file.string() + ": malformed descriptor");
-    return;
+    return nullptr;
   }
-  for (const auto& p : plugins_)
-    if (p.kind == d->kind && p.name == d->name) {
-      problems_.push_back(file.string() + ": plugin '" + d->name + "' already loaded from " +
-                          (p.path.empty() ? std::string("code") : p.path.string()) +
-                          "; this one is ignored");
-      return;
+  return d;
+}
+
+bool Registry::instantiate(PluginRecord& record, const HesPluginDescriptor& d) {
+  record.create = d.create;
+  if (record.kind == HES_PLUGIN_READER_WRITER) {
+    Object* made = d.create();
+    if (!dynamic_cast<ReaderWriter*>(made)) {
+      problems_.push_back(record.path.string() + ": its factory made no reader/writer");
+      ref_ptr<Object> discard(made);  // adopt and release
+      return false;
     }
+    record.instance = ref_ptr<Object>(made);
+  }
+  record.loaded = true;
+  return true;
+}
+
+void Registry::loadLibrary(const fs::path& file) {
+  const HesPluginDescriptor* d = openLibrary(file);
+  if (!d) return;
   PluginRecord record;
   record.name = d->name;
   record.kind = HesPluginKind(d->kind);
   record.handles = splitWords(d->handles);
   record.description = d->description ? d->description : "";
   record.path = file;
-  record.create = d->create;
-  if (record.kind == HES_PLUGIN_READER_WRITER) {
-    Object* made = d->create();
-    auto* rw = dynamic_cast<ReaderWriter*>(made);
-    if (!rw) {
-      problems_.push_back(file.string() + ": its factory made no reader/writer");
-      ref_ptr<Object> discard(made);  // adopt and release
+  for (const auto& p : plugins_)
+    if (p.kind == record.kind && p.name == record.name) {
+      addRecord(std::move(record));  // records the refusal
       return;
     }
-    record.instance = ref_ptr<Object>(made);
+  if (instantiate(record, *d)) plugins_.push_back(std::move(record));
+}
+
+bool Registry::realize(PluginRecord& record) {
+  if (record.loaded) return true;
+  if (record.failed) return false;
+  record.failed = true;
+  const HesPluginDescriptor* d = openLibrary(record.path);
+  if (!d) return false;
+  if (record.name != d->name || record.kind != d->kind) {
+    problems_.push_back(record.path.string() + ": its manifest describes another plugin ('" +
+                        record.name + "'); rebuild it");
+    return false;
   }
-  plugins_.push_back(std::move(record));
+  if (!instantiate(record, *d)) return false;
+  record.failed = false;
+  return true;
+}
+
+bool Registry::handles(const PluginRecord& record, HesPluginKind kind, const std::string& handled) {
+  return record.kind == kind &&
+         (record.name == handled ||
+          std::find(record.handles.begin(), record.handles.end(), handled) != record.handles.end());
+}
+
+const std::vector<PluginRecord>& Registry::plugins() {
+  ensureLoaded();
+  std::lock_guard lock(mutex_);
+  for (auto& p : plugins_)
+    realize(p);
+  std::erase_if(plugins_, [](const PluginRecord& p) { return !p.loaded; });
+  return plugins_;
 }
 
 const PluginRecord* Registry::findPlugin(HesPluginKind kind, const std::string& handled) {
   ensureLoaded();
-  for (const auto& p : plugins_) {
-    if (p.kind != kind) continue;
-    if (p.name == handled) return &p;
-    if (std::find(p.handles.begin(), p.handles.end(), handled) != p.handles.end()) return &p;
-  }
+  std::lock_guard lock(mutex_);
+  for (auto& p : plugins_)
+    if (handles(p, kind, handled) && realize(p)) return &p;
   return nullptr;
+}
+
+std::vector<std::pair<std::string, ReaderWriter*>> Registry::readerWritersFor(
+    const std::string& extension) {
+  ensureLoaded();
+  std::lock_guard lock(mutex_);
+  std::vector<std::pair<std::string, ReaderWriter*>> found;
+  for (auto& p : plugins_)
+    if (handles(p, HES_PLUGIN_READER_WRITER, extension) && realize(p))
+      if (auto* rw = dynamic_cast<ReaderWriter*>(p.instance.get())) found.emplace_back(p.name, rw);
+  return found;
 }
 
 ReaderWriter* Registry::findReaderWriter(const std::string& extension, bool forWriting,
                                          bool forImages) {
-  ensureLoaded();
-  for (const auto& p : plugins_) {
-    auto* rw = dynamic_cast<ReaderWriter*>(p.instance.get());
-    if (!rw) continue;
+  for (const auto& [name, rw] : readerWritersFor(extension)) {
     for (const auto& f : rw->formats()) {
       if (f.extension != extension) continue;
       const bool can = forImages ? (forWriting ? f.writesImages : f.readsImages)
@@ -267,19 +342,16 @@ std::string Registry::describeSearch() const {
 namespace {
 
 template <class Result, class Call>
-Result readWith(Registry& registry, std::vector<PluginRecord> const& plugins, const fs::path& file,
-                bool images, Call&& call) {
+Result readWith(Registry& registry, const fs::path& file, bool images, Call&& call) {
   std::error_code ec;
   if (!fs::exists(file, ec)) return Result::notFound(file.string());
   const std::string ext = extensionOf(file);
-  for (const auto& p : plugins) {
-    auto* rw = dynamic_cast<ReaderWriter*>(p.instance.get());
-    if (!rw) continue;
+  for (const auto& [name, rw] : registry.readerWritersFor(ext)) {
     bool handles = false;
     for (const auto& f : rw->formats())
       if (f.extension == ext && (images ? f.readsImages : f.readsNodes)) handles = true;
     if (!handles) continue;
-    Result r = guarded<Result>(p, file, [&] { return call(*rw); });
+    Result r = guarded<Result>(name, file, [&] { return call(*rw); });
     if (r.status() != ReadStatus::NotHandled) return r;
   }
   return Result::notHandled(Diagnostic::inFile(
@@ -290,19 +362,16 @@ Result readWith(Registry& registry, std::vector<PluginRecord> const& plugins, co
 }
 
 template <class Call>
-WriteResult writeWith(Registry& registry, const std::vector<PluginRecord>& plugins,
-                      const fs::path& file, bool images, Call&& call) {
+WriteResult writeWith(Registry& registry, const fs::path& file, bool images, Call&& call) {
   const std::string ext = extensionOf(file);
-  for (const auto& p : plugins) {
-    auto* rw = dynamic_cast<ReaderWriter*>(p.instance.get());
-    if (!rw) continue;
+  for (const auto& [name, rw] : registry.readerWritersFor(ext)) {
     bool handles = false;
     for (const auto& f : rw->formats())
       if (f.extension == ext && (images ? f.writesImages : f.writesNodes)) handles = true;
     if (!handles) continue;
     // Write beside the target and rename on success, so a failure leaves no half-written file.
     const fs::path tmp = temporarySibling(file);
-    WriteResult r = guarded<WriteResult>(p, file, [&] { return call(*rw, tmp); });
+    WriteResult r = guarded<WriteResult>(name, file, [&] { return call(*rw, tmp); });
     std::error_code ec;
     if (r.ok()) {
       fs::rename(tmp, file, ec);
@@ -332,26 +401,26 @@ WriteResult writeWith(Registry& registry, const std::vector<PluginRecord>& plugi
 
 NodeResult Registry::readNode(const fs::path& file, const Options& options) {
   ensureLoaded();
-  return readWith<NodeResult>(*this, plugins_, file, false,
+  return readWith<NodeResult>(*this, file, false,
                               [&](ReaderWriter& rw) { return rw.readNode(file, options); });
 }
 
 ImageResult Registry::readImage(const fs::path& file, const Options& options) {
   ensureLoaded();
-  return readWith<ImageResult>(*this, plugins_, file, true,
+  return readWith<ImageResult>(*this, file, true,
                                [&](ReaderWriter& rw) { return rw.readImage(file, options); });
 }
 
 WriteResult Registry::writeNode(const Node& node, const fs::path& file, const Options& options) {
   ensureLoaded();
-  return writeWith(*this, plugins_, file, false, [&](ReaderWriter& rw, const fs::path& tmp) {
+  return writeWith(*this, file, false, [&](ReaderWriter& rw, const fs::path& tmp) {
     return rw.writeNode(node, tmp, options);
   });
 }
 
 WriteResult Registry::writeImage(const Image& image, const fs::path& file, const Options& options) {
   ensureLoaded();
-  return writeWith(*this, plugins_, file, true, [&](ReaderWriter& rw, const fs::path& tmp) {
+  return writeWith(*this, file, true, [&](ReaderWriter& rw, const fs::path& tmp) {
     return rw.writeImage(image, tmp, options);
   });
 }

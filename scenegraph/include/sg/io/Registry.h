@@ -25,11 +25,16 @@ struct PluginRecord {
   std::filesystem::path path;  // empty for a plugin registered in code
   sg::Object* (*create)() = nullptr;
   ref_ptr<Object> instance;  // reader/writers: the one instance the registry uses
+  // False while the plugin is known only from its manifest; the library is opened on first use.
+  bool loaded = false;
+  bool failed = false;  // opening it was tried and refused (see problems())
 };
 
 // Finds, loads and dispatches to plugins. A default registry exists (instance()); tests make
-// their own with chosen folders. Plugins are loaded once, on first use, from the folders of
-// searchFolders() in order; the first plugin of a name wins.
+// their own with chosen folders. Plugins are found once, on first use, in the folders of
+// searchFolders() in order; the first plugin of a name wins. A plugin with an up-to-date manifest
+// beside it is opened only when a file it handles is read or written; one without is opened at
+// once.
 class Registry {
  public:
   // Folders from HES_PLUGIN_PATH (absolute only), then beside the installed libsg, then the
@@ -48,12 +53,20 @@ class Registry {
   // Registers an object made in code (tests, static builds) ahead of those found on disk.
   void addReaderWriter(const std::string& name, ref_ptr<ReaderWriter> readerWriter);
 
+  // Every plugin, each loaded (so that a refusal shows in problems()); those refused are dropped.
   const std::vector<PluginRecord>& plugins();
   // Plugins that were found but refused (another ABI version, no entry point, failed dlopen).
   const std::vector<std::string>& problems();
 
   const PluginRecord* findPlugin(HesPluginKind kind, const std::string& handled);
   ReaderWriter* findReaderWriter(const std::string& extension, bool forWriting, bool forImages);
+  // The reader/writers whose descriptors name `extension`, loading just those, with their names.
+  std::vector<std::pair<std::string, ReaderWriter*>> readerWritersFor(const std::string& extension);
+  // The plugin records as they stand, without loading anything.
+  const std::vector<PluginRecord>& knownPlugins() {
+    ensureLoaded();
+    return plugins_;
+  }
 
   NodeResult readNode(const std::filesystem::path& file, const Options& options = {});
   ImageResult readImage(const std::filesystem::path& file, const Options& options = {});
@@ -69,6 +82,12 @@ class Registry {
   void ensureLoaded();
   void loadFolder(const std::filesystem::path& folder);
   void loadLibrary(const std::filesystem::path& file);
+  bool describeFromManifest(const std::filesystem::path& file);
+  void addRecord(PluginRecord record);
+  const HesPluginDescriptor* openLibrary(const std::filesystem::path& file);
+  bool instantiate(PluginRecord& record, const HesPluginDescriptor& descriptor);
+  bool realize(PluginRecord& record);
+  static bool handles(const PluginRecord& record, HesPluginKind kind, const std::string& handled);
 
   std::vector<std::filesystem::path> folders_;
   std::vector<PluginRecord> plugins_;
