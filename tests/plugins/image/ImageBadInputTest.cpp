@@ -118,8 +118,12 @@ TEST(ImageBadInput, UnreadablePaths) {
 
   const fs::path locked = image_test::writeSamplePng(dir.path());
   fs::permissions(locked, fs::perms::none);
-  if (::access(locked.c_str(), R_OK) == 0) GTEST_SKIP() << "running as root: permissions ignored";
-  failureMessage(locked);
+  // Root reads a file whatever its mode; a path through a file is unreadable for everyone.
+  const bool root = ::access(locked.c_str(), R_OK) == 0;
+  const fs::path unreadable = root ? locked / "inner.png" : locked;
+  sg::ImageResult denied = hes::image::readImageFile(unreadable, {});
+  EXPECT_FALSE(denied.ok());
+  EXPECT_TRUE(contains(denied.message(), unreadable.string())) << denied.message();
 }
 
 TEST(ImageBadInput, HesConvFailsWithoutLeavingAnOutput) {

@@ -192,10 +192,12 @@ TEST(StlBadInput, UnreadablePathsAreReportedByName) {
   const fs::path locked = dir / "locked.stl";
   hes_test::writeText(locked, kAscii);
   fs::permissions(locked, fs::perms::none);
-  if (::access(locked.c_str(), R_OK) == 0) GTEST_SKIP() << "running as root: permissions ignored";
-  sg::NodeResult denied = plugin.readNode(locked, {});
-  EXPECT_EQ(denied.status(), sg::ReadStatus::Error);
-  EXPECT_TRUE(contains(denied.message(), "locked.stl")) << denied.message();
+  // Root reads a file whatever its mode; a path through a file is unreadable for everyone.
+  const bool root = ::access(locked.c_str(), R_OK) == 0;
+  const fs::path unreadable = root ? locked / "inner.stl" : locked;
+  sg::NodeResult denied = plugin.readNode(unreadable, {});
+  EXPECT_FALSE(denied.ok());
+  EXPECT_TRUE(contains(denied.message(), unreadable.string())) << denied.message();
 }
 
 namespace {
