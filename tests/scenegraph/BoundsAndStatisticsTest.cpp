@@ -95,6 +95,8 @@ TEST(Statistics, CountsNodesVerticesAndTriangles) {
   sg::StatisticsVisitor active(sg::TraversalMode::ActiveChildren);
   root->accept(active);
   EXPECT_EQ(active.statistics.triangles, 2u);
+  EXPECT_EQ(active.statistics.summary(),
+            "4 vertices, 2 triangles, 1 geometry, 3 groups, 1 haptic node");
 }
 
 TEST(StateSet, UniformsAreReplacedByName) {

@@ -16,9 +16,9 @@ int main(int argc, char** argv) {
   auto* smooth = app.add_option("--smooth",
                                 "recompute vertex normals as OpenSceneGraph's "
                                 "SmoothingVisitor, splitting vertices at edges "
-                                "sharper than ANGLE degrees (default 180: no split)")
+                                "sharper than DEGREES (default 180: no split)")
                      ->expected(0, 1)
-                     ->default_str("180");
+                     ->type_name("[DEGREES]");
   app.add_flag("--formats", listFormats,
                "list the plugins, what they read and write, and where "
                "they were loaded from");

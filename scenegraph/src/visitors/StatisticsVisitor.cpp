@@ -10,12 +10,19 @@
 
 namespace sg {
 
+namespace {
+std::string count(std::uint64_t n, const char* one, const char* many) {
+  return std::to_string(n) + ' ' + (n == 1 ? one : many);
+}
+}  // namespace
+
 std::string SceneStatistics::summary() const {
   std::ostringstream out;
-  out << vertices << " vertices, " << triangles << " triangles, " << geometries << " geometries, "
-      << (groups + transforms + switches + cameras + hapticNodes) << " groups";
-  if (transforms) out << " (" << transforms << " transforms)";
-  if (hapticNodes) out << ", " << hapticNodes << " haptic nodes";
+  out << count(vertices, "vertex", "vertices") << ", " << count(triangles, "triangle", "triangles")
+      << ", " << count(geometries, "geometry", "geometries") << ", "
+      << count(groups + transforms + switches + cameras + hapticNodes, "group", "groups");
+  if (transforms) out << " (" << count(transforms, "transform", "transforms") << ")";
+  if (hapticNodes) out << ", " << count(hapticNodes, "haptic node", "haptic nodes");
   return out.str();
 }
 
