@@ -52,9 +52,12 @@ endif()
 include(CMakePackageConfigHelpers)
 install(EXPORT HESTargets NAMESPACE HES:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/HES)
 configure_package_config_file(cmake/HESConfig.cmake.in ${CMAKE_BINARY_DIR}/HESConfig.cmake
-                              INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/HES)
+                              INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/HES
+                              PATH_VARS HES_PLUGIN_SUBDIR)
 write_basic_package_version_file(${CMAKE_BINARY_DIR}/HESConfigVersion.cmake
                                  COMPATIBILITY SameMinorVersion)
+# The plugin folder exists even in an install without plugins (HESConfig checks for it).
+install(DIRECTORY DESTINATION ${HES_PLUGIN_SUBDIR})
 install(FILES ${CMAKE_BINARY_DIR}/HESConfig.cmake ${CMAKE_BINARY_DIR}/HESConfigVersion.cmake
               cmake/HesPlugin.cmake
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/HES)

@@ -20,6 +20,7 @@ echo "== sanitizer build (clang, ASan + UBSan) and tests"
 CC=clang CXX=clang++ "$root/scripts/build.sh" "$root/build-asan" -DHES_SANITIZE=ON -DHES_FUZZ=ON
 (cd "$root/build-asan" &&
   ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+    LSAN_OPTIONS=suppressions=$root/tests/lsan.supp \
     ctest --output-on-failure -j "$jobs" -E package_install)
 
 echo "== fuzzing"

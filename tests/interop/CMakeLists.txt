@@ -15,7 +15,7 @@ endforeach()
 
 # OpenSceneGraph's own SmoothingVisitor at any crease angle, where its development files are
 # installed (libopenscenegraph-dev); the tests that need it skip without it.
-find_package(OpenSceneGraph 3.6 QUIET COMPONENTS osgDB osgUtil)
+find_package(OpenSceneGraph 3.6 REQUIRED COMPONENTS osgDB osgUtil)
 if(OpenSceneGraph_FOUND)
   add_executable(osg-smooth-oracle oracle/OsgSmoothOracle.cpp)
   target_include_directories(osg-smooth-oracle SYSTEM PRIVATE ${OPENSCENEGRAPH_INCLUDE_DIRS})

@@ -59,8 +59,10 @@ TEST(Registry, FirstFolderWinsForAPluginName) {
   sg::Registry registry({kPlugins / "goodplugin", copy.path()});
   ASSERT_EQ(registry.plugins().size(), 1u);
   EXPECT_EQ(registry.plugins().front().path.parent_path(), kPlugins / "goodplugin");
-  ASSERT_EQ(registry.problems().size(), 1u);
-  EXPECT_TRUE(contains(registry.problems().front(), "already loaded"));
+  EXPECT_TRUE(registry.problems().empty());
+  ASSERT_EQ(registry.shadowed().size(), 1u);
+  EXPECT_TRUE(contains(registry.shadowed().front(), copy.path().string()));
+  EXPECT_TRUE(contains(registry.shadowed().front(), "comes first"));
 }
 
 TEST(Registry, NothingHandlesListsFoldersAndPlugins) {

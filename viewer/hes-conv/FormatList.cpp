@@ -56,6 +56,8 @@ void printFormats(sg::Registry& registry, std::ostream& out) {
   }
   for (const auto& problem : registry.problems())
     out << "refused: " << problem << '\n';
+  for (const auto& s : registry.shadowed())
+    out << "not used: " << s << '\n';
 }
 
 }  // namespace hes

@@ -183,9 +183,9 @@ bool Registry::describeFromManifest(const fs::path& file) {
 void Registry::addRecord(PluginRecord record) {
   for (const auto& p : plugins_)
     if (p.kind == record.kind && p.name == record.name) {
-      problems_.push_back(
-          record.path.string() + ": plugin '" + record.name + "' already loaded from " +
-          (p.path.empty() ? std::string("code") : p.path.string()) + "; this one is ignored");
+      shadowed_.push_back(record.path.string() + " (plugin '" + record.name + "' of " +
+                          (p.path.empty() ? std::string("code") : p.path.string()) +
+                          " comes first)");
       return;
     }
   plugins_.push_back(std::move(record));
@@ -305,16 +305,20 @@ std::vector<std::pair<std::string, ReaderWriter*>> Registry::readerWritersFor(
   return found;
 }
 
+namespace {
+bool supports(const ReaderWriter& rw, const std::string& extension, bool images, bool writing) {
+  for (const auto& f : rw.formats())
+    if (f.extension == extension && (images ? (writing ? f.writesImages : f.readsImages)
+                                            : (writing ? f.writesNodes : f.readsNodes)))
+      return true;
+  return false;
+}
+}  // namespace
+
 ReaderWriter* Registry::findReaderWriter(const std::string& extension, bool forWriting,
                                          bool forImages) {
-  for (const auto& [name, rw] : readerWritersFor(extension)) {
-    for (const auto& f : rw->formats()) {
-      if (f.extension != extension) continue;
-      const bool can = forImages ? (forWriting ? f.writesImages : f.readsImages)
-                                 : (forWriting ? f.writesNodes : f.readsNodes);
-      if (can) return rw;
-    }
-  }
+  for (const auto& candidate : readerWritersFor(extension))
+    if (supports(*candidate.second, extension, forImages, forWriting)) return candidate.second;
   return nullptr;
 }
 
@@ -336,6 +340,8 @@ std::string Registry::describeSearch() const {
   }
   for (const auto& problem : problems_)
     out << "\nrefused: " << problem;
+  for (const auto& s : shadowed_)
+    out << "\nnot used: " << s;
   return out.str();
 }
 
@@ -347,11 +353,9 @@ Result readWith(Registry& registry, const fs::path& file, bool images, Call&& ca
   if (!fs::exists(file, ec)) return Result::notFound(file.string());
   const std::string ext = extensionOf(file);
   for (const auto& [name, rw] : registry.readerWritersFor(ext)) {
-    bool handles = false;
-    for (const auto& f : rw->formats())
-      if (f.extension == ext && (images ? f.readsImages : f.readsNodes)) handles = true;
-    if (!handles) continue;
-    Result r = guarded<Result>(name, file, [&] { return call(*rw); });
+    if (!supports(*rw, ext, images, false)) continue;
+    ReaderWriter& reader = *rw;
+    Result r = guarded<Result>(name, file, [&] { return call(reader); });
     if (r.status() != ReadStatus::NotHandled) return r;
   }
   return Result::notHandled(Diagnostic::inFile(
@@ -365,13 +369,11 @@ template <class Call>
 WriteResult writeWith(Registry& registry, const fs::path& file, bool images, Call&& call) {
   const std::string ext = extensionOf(file);
   for (const auto& [name, rw] : registry.readerWritersFor(ext)) {
-    bool handles = false;
-    for (const auto& f : rw->formats())
-      if (f.extension == ext && (images ? f.writesImages : f.writesNodes)) handles = true;
-    if (!handles) continue;
+    if (!supports(*rw, ext, images, true)) continue;
+    ReaderWriter& writer = *rw;
     // Write beside the target and rename on success, so a failure leaves no half-written file.
     const fs::path tmp = temporarySibling(file);
-    WriteResult r = guarded<WriteResult>(name, file, [&] { return call(*rw, tmp); });
+    WriteResult r = guarded<WriteResult>(name, file, [&] { return call(writer, tmp); });
     std::error_code ec;
     if (r.ok()) {
       fs::rename(tmp, file, ec);

@@ -57,6 +57,11 @@ class Registry {
   const std::vector<PluginRecord>& plugins();
   // Plugins that were found but refused (another ABI version, no entry point, failed dlopen).
   const std::vector<std::string>& problems();
+  // Plugins found in a later folder under the name of one already found: not loaded.
+  const std::vector<std::string>& shadowed() {
+    ensureLoaded();
+    return shadowed_;
+  }
 
   const PluginRecord* findPlugin(HesPluginKind kind, const std::string& handled);
   ReaderWriter* findReaderWriter(const std::string& extension, bool forWriting, bool forImages);
@@ -92,6 +97,7 @@ class Registry {
   std::vector<std::filesystem::path> folders_;
   std::vector<PluginRecord> plugins_;
   std::vector<std::string> problems_;
+  std::vector<std::string> shadowed_;
   bool loaded_ = false;
   std::recursive_mutex mutex_;
 };

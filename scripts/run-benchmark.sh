@@ -1,0 +1,123 @@
+#!/usr/bin/env bash
+# Whole-process conversion times, HES's hes-conv against OpenSceneGraph's osgconv, on the real
+# liver surface, then the smoothing micro benchmark (sg_bench). Prints figures; asserts nothing
+# about speed, but fails when a conversion fails.
+#
+#   scripts/run-benchmark.sh BUILD_DIR        (HES_BENCH_RUNS=N runs per figure, default 5)
+set -euo pipefail
+
+if [[ $# -ne 1 ]]; then
+  echo "usage: $0 BUILD_DIR" >&2
+  exit 2
+fi
+build_dir=$(cd "$1" && pwd)
+source_dir=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+runs=${HES_BENCH_RUNS:-5}
+if ! [[ $runs =~ ^[0-9]+$ ]] || [[ $runs -eq 0 ]]; then
+  echo "$0: HES_BENCH_RUNS must be a positive whole number, not '$runs'" >&2
+  exit 2
+fi
+shared=${HES_SHARED_DATA:-$source_dir/../shared/data}
+stl=$shared/liver-surface-msml/LiverSurface.stl
+hes_conv=$build_dir/bin/hes-conv
+
+for need in "$hes_conv" "$stl"; do
+  if [[ ! -e $need ]]; then
+    echo "$0: missing $need" >&2
+    exit 1
+  fi
+done
+if ! command -v osgconv >/dev/null; then
+  echo "$0: osgconv not found (apt-get install openscenegraph)" >&2
+  exit 1
+fi
+
+work=$(mktemp -d "${TMPDIR:-/tmp}/hes-bench.XXXXXX")
+trap 'rm -rf "$work"' EXIT
+
+# One run's wall time in microseconds.
+wall_us() {
+  local start end
+  start=$(date +%s%N)
+  "$@" >/dev/null 2>&1
+  end=$(date +%s%N)
+  echo $(((end - start) / 1000))
+}
+median_ms() {
+  sort -n | awk '{ t[NR] = $1 }
+    END { m = (NR % 2) ? t[(NR + 1) / 2] : (t[NR / 2] + t[NR / 2 + 1]) / 2; printf "%.1f", m / 1000 }'
+}
+# An untimed run that must succeed; it also brings the input into the page cache.
+warm_up() {
+  if ! "$@" >"$work/last.log" 2>&1; then
+    echo "$0: failed: $*" >&2
+    cat "$work/last.log" >&2
+    exit 1
+  fi
+}
+
+# osgconv runs osgUtil::Optimizer on what it read unless OSG_OPTIMIZER=OFF; HES optimizes
+# nothing, so the fair comparison turns it off. The last row shows its default for reference.
+osg_off() { env OSG_OPTIMIZER=OFF osgconv "$@"; }
+osg_default() { env -u OSG_OPTIMIZER osgconv "$@"; }
+
+rows=()
+# compare NAME: times the commands in the arrays hes_cmd and osg_cmd, $runs times each, taking
+# turns so that both see the same load on a shared machine, and adds a row of medians.
+compare() {
+  warm_up "${hes_cmd[@]}"
+  warm_up "${osg_cmd[@]}"
+  local hes=() osg=()
+  for ((i = 0; i < runs; i++)); do
+    hes+=("$(wall_us "${hes_cmd[@]}")")
+    osg+=("$(wall_us "${osg_cmd[@]}")")
+  done
+  hes_ms=$(printf '%s\n' "${hes[@]}" | median_ms)
+  osg_ms=$(printf '%s\n' "${osg[@]}" | median_ms)
+  rows+=("$(awk -v n="$1" -v h="$hes_ms" -v o="$osg_ms" \
+    'BEGIN { printf "%-40s %10.1f %12.1f %8.2f", n, h, o, o / h }')")
+}
+
+warm_up osg_off "$stl" "$work/liver.osgt"
+
+hes_cmd=("$hes_conv" "$stl" "$work/hes-from-stl.osgt")
+osg_cmd=(osg_off "$stl" "$work/osg-from-stl.osgt")
+compare "LiverSurface.stl -> .osgt"
+
+hes_cmd=("$hes_conv" "$work/liver.osgt" "$work/hes-from-osgt.osgt")
+osg_cmd=(osg_off "$work/liver.osgt" "$work/osg-from-osgt.osgt")
+compare ".osgt -> .osgt"
+ratio=$(awk -v h="$hes_ms" -v o="$osg_ms" 'BEGIN { printf "%.2f", o / h }')
+met=$(awk -v r="$ratio" 'BEGIN { print (r >= 3) ? "met" : "NOT met" }')
+
+osg_cmd=(osg_default "$work/liver.osgt" "$work/osg-opt-from-osgt.osgt")
+compare ".osgt -> .osgt (osgconv optimizer on)"
+
+# The cost of loading every plugin (the image plugin pulls in OpenImageIO's ~260 libraries).
+warm_up "$hes_conv" --formats
+startup=()
+for ((i = 0; i < runs; i++)); do
+  startup+=("$(wall_us "$hes_conv" --formats)")
+done
+startup_ms=$(printf '%s\n' "${startup[@]}" | median_ms)
+
+echo
+echo "Whole-process wall time, median of $runs runs, in ms. Inputs: $(basename "$stl")" \
+  "($(stat -c %s "$stl") bytes) and the .osgt osgconv made from it ($(stat -c %s \
+  "$work/liver.osgt") bytes)."
+echo "osgconv runs with OSG_OPTIMIZER=OFF (HES optimizes nothing) except in the last row."
+printf '%-40s %10s %12s %8s\n' "case" "HES ms" "osgconv ms" "ratio"
+printf '%s\n' "${rows[@]}"
+plugins=("$build_dir"/lib*/hes/plugins/hesplugin_*.so)
+echo "hes-conv --formats, which loads all ${#plugins[@]} plugins: $startup_ms ms (a conversion" \
+  "that loads them all pays this too)"
+echo "target: HES >= 3x faster than osgconv on .osgt -> .osgt: ratio $ratio, $met"
+echo "(load average at the end: $(cut -d' ' -f1-3 /proc/loadavg); figures from a busy machine vary)"
+
+if [[ -x $build_dir/bin/sg_bench ]]; then
+  echo
+  echo "Smoothing micro benchmark (sg::smooth on the liver, crease angle pi and pi/2):"
+  HES_BENCH_MESH=$stl "$build_dir/bin/sg_bench" --benchmark_counters_tabular=true
+else
+  echo "(no $build_dir/bin/sg_bench: build the sg_bench target for the smoothing figures)"
+fi
