@@ -2,7 +2,7 @@
 
 #include <charconv>
 
-namespace ply {
+namespace hes::ply {
 
 namespace {
 
@@ -75,4 +75,4 @@ sg::Diagnostic PlyAsciiCursor::at(std::string message) const {
   return d;
 }
 
-}  // namespace ply
+}  // namespace hes::ply

@@ -6,7 +6,7 @@
 #include "PlyBodyCursor.h"
 #include "sg/io/TextScanner.h"
 
-namespace ply {
+namespace hes::ply {
 
 // Values of an ASCII body: blank-separated tokens. Records are not required to end at a line
 // break (some writers wrap long faces), so only the token order matters.
@@ -34,4 +34,4 @@ class PlyAsciiCursor final : public PlyBodyCursor {
   std::uint32_t lineOffset_;
 };
 
-}  // namespace ply
+}  // namespace hes::ply

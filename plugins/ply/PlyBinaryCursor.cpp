@@ -3,7 +3,7 @@
 #include <bit>
 #include <cstring>
 
-namespace ply {
+namespace hes::ply {
 
 namespace {
 
@@ -113,4 +113,4 @@ sg::Diagnostic PlyBinaryCursor::at(std::string message) const {
   return sg::Diagnostic::atByte(file_, std::int64_t(bodyOffset_ + valueStart_), std::move(message));
 }
 
-}  // namespace ply
+}  // namespace hes::ply

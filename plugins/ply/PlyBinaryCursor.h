@@ -5,7 +5,7 @@
 
 #include "PlyBodyCursor.h"
 
-namespace ply {
+namespace hes::ply {
 
 // Values of a binary_little_endian or binary_big_endian body, read with memcpy (the body has no
 // alignment) and swapped when the file's byte order is not the machine's.
@@ -34,4 +34,4 @@ class PlyBinaryCursor final : public PlyBodyCursor {
   std::size_t valueStart_ = 0;
 };
 
-}  // namespace ply
+}  // namespace hes::ply

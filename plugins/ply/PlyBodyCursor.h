@@ -6,7 +6,7 @@
 #include "PlyScalarType.h"
 #include "sg/io/Diagnostic.h"
 
-namespace ply {
+namespace hes::ply {
 
 // Reads the values of a PLY body one at a time, whatever its encoding, so that the element
 // readers are written once for ASCII and both binary byte orders. A read that fails returns
@@ -39,4 +39,4 @@ class PlyBodyCursor {
   sg::Diagnostic failure_;
 };
 
-}  // namespace ply
+}  // namespace hes::ply

@@ -5,7 +5,7 @@
 
 #include "sg/io/TextScanner.h"
 
-namespace ply {
+namespace hes::ply {
 
 namespace {
 
@@ -195,4 +195,4 @@ std::variant<PlyHeader, sg::Diagnostic> PlyHeader::parse(std::string_view bytes,
   return HeaderParser(bytes, fileName).run();
 }
 
-}  // namespace ply
+}  // namespace hes::ply

@@ -10,7 +10,7 @@
 #include "PlyScalarType.h"
 #include "sg/io/Diagnostic.h"
 
-namespace ply {
+namespace hes::ply {
 
 enum class PlyFormat { Ascii, BinaryLittleEndian, BinaryBigEndian };
 
@@ -51,4 +51,4 @@ class PlyHeader {
   int find(std::string_view elementName) const;
 };
 
-}  // namespace ply
+}  // namespace hes::ply

@@ -5,7 +5,7 @@
 #include "sg/nodes/Geometry.h"
 #include "sg/visitors/GeometryInstances.h"
 
-namespace ply {
+namespace hes::ply {
 
 namespace {
 
@@ -81,4 +81,4 @@ std::variant<PlyMesh, std::string> mergeMesh(const sg::Node& node) {
   return mesh;
 }
 
-}  // namespace ply
+}  // namespace hes::ply

@@ -8,7 +8,7 @@
 
 #include "sg/nodes/Node.h"
 
-namespace ply {
+namespace hes::ply {
 
 // One indexed triangle mesh in world coordinates: what a PLY file can hold.
 struct PlyMesh {
@@ -25,4 +25,4 @@ struct PlyMesh {
 // element has one layout for all vertices.
 std::variant<PlyMesh, std::string> mergeMesh(const sg::Node& node);
 
-}  // namespace ply
+}  // namespace hes::ply

@@ -14,7 +14,7 @@
 #include "sg/nodes/Geometry.h"
 #include "sg/visitors/SmoothingVisitor.h"
 
-namespace ply {
+namespace hes::ply {
 
 namespace {
 
@@ -291,4 +291,4 @@ sg::NodeResult readPly(std::string_view bytes, const std::string& fileName,
   }
 }
 
-}  // namespace ply
+}  // namespace hes::ply

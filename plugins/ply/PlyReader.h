@@ -15,7 +15,7 @@ namespace sg {
 class Geometry;
 }
 
-namespace ply {
+namespace hes::ply {
 
 class PlyBodyCursor;
 
@@ -57,4 +57,4 @@ class PlyReader {
   std::vector<sg::Diagnostic> warnings_;
 };
 
-}  // namespace ply
+}  // namespace hes::ply

@@ -5,7 +5,7 @@
 #include "sg/io/FileIO.h"
 #include "sg/io/Plugin.h"
 
-namespace ply {
+namespace hes::ply {
 
 std::vector<sg::FormatInfo> PlyReaderWriter::formats() const {
   sg::FormatInfo info;
@@ -34,6 +34,7 @@ sg::WriteResult PlyReaderWriter::writeNode(const sg::Node& node, const std::file
   return writePly(node, file, options);
 }
 
-}  // namespace ply
+}  // namespace hes::ply
 
-HES_PLUGIN(HES_PLUGIN_READER_WRITER, "ply", "ply", "Stanford polygon file", ply::PlyReaderWriter)
+HES_PLUGIN(HES_PLUGIN_READER_WRITER, "ply", "ply", "Stanford polygon file",
+           hes::ply::PlyReaderWriter)

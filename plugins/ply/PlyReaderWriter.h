@@ -3,7 +3,7 @@
 #include "sg/io/ReaderWriter.h"
 #include "sg/nodes/Node.h"
 
-namespace ply {
+namespace hes::ply {
 
 // The "ply" plugin: Stanford polygon files, read (ASCII and both binary byte orders) and written.
 class PlyReaderWriter : public sg::Inherit<sg::ReaderWriter, PlyReaderWriter> {
@@ -15,4 +15,4 @@ class PlyReaderWriter : public sg::Inherit<sg::ReaderWriter, PlyReaderWriter> {
                             const sg::Options& options) const override;
 };
 
-}  // namespace ply
+}  // namespace hes::ply

@@ -3,7 +3,7 @@
 #include <array>
 #include <utility>
 
-namespace ply {
+namespace hes::ply {
 
 std::optional<PlyScalarType> parseScalarType(std::string_view name) {
   using T = PlyScalarType;
@@ -106,4 +106,4 @@ std::int64_t maximumOf(PlyScalarType type) {
   }
 }
 
-}  // namespace ply
+}  // namespace hes::ply

@@ -5,7 +5,7 @@
 #include <optional>
 #include <string_view>
 
-namespace ply {
+namespace hes::ply {
 
 // The eight scalar types of the PLY format (Turk, 1994), however the header spells them.
 enum class PlyScalarType : std::uint8_t {
@@ -32,4 +32,4 @@ const char* nameOf(PlyScalarType type);
 std::int64_t minimumOf(PlyScalarType type);
 std::int64_t maximumOf(PlyScalarType type);
 
-}  // namespace ply
+}  // namespace hes::ply

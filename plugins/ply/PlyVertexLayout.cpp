@@ -3,7 +3,7 @@
 #include <array>
 #include <string_view>
 
-namespace ply {
+namespace hes::ply {
 
 namespace {
 
@@ -75,4 +75,4 @@ std::variant<PlyVertexLayout, std::string> PlyVertexLayout::analyse(const PlyEle
   return layout;
 }
 
-}  // namespace ply
+}  // namespace hes::ply

@@ -8,7 +8,7 @@
 
 #include "PlyHeader.h"
 
-namespace ply {
+namespace hes::ply {
 
 // What each property of the vertex element feeds, under the names PLY writers commonly use.
 enum class VertexRole : std::uint8_t {
@@ -42,4 +42,4 @@ class PlyVertexLayout {
   bool hasTexCoords = false;
 };
 
-}  // namespace ply
+}  // namespace hes::ply

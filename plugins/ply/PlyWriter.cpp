@@ -9,7 +9,7 @@
 
 #include "sg/nodes/Node.h"
 
-namespace ply {
+namespace hes::ply {
 
 namespace {
 
@@ -147,4 +147,4 @@ sg::WriteResult writePly(const sg::Node& node, const std::filesystem::path& file
   }
 }
 
-}  // namespace ply
+}  // namespace hes::ply

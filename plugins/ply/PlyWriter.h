@@ -11,7 +11,7 @@ namespace sg {
 class Node;
 }
 
-namespace ply {
+namespace hes::ply {
 
 // Writes every geometry under `node` as one PLY mesh (Transforms applied to positions and
 // normals). Binary little endian unless the option "ply.ascii" (or "ply.bigEndian") is set.
@@ -41,4 +41,4 @@ class PlyWriter {
   Encoding encoding_;
 };
 
-}  // namespace ply
+}  // namespace hes::ply

@@ -22,7 +22,7 @@ using ply_test::PlyTestFile;
 const std::string kFile = "/data/bad.ply";
 
 sg::NodeResult read(const std::string& bytes) {
-  return ply::readPly(bytes, kFile, {});
+  return hes::ply::readPly(bytes, kFile, {});
 }
 
 // A refused read: an error (never "not handled"), naming the file, with `needle` in it.
@@ -311,7 +311,7 @@ TEST(PlyBadInput, EveryPrefixOfAValidFileIsHandled) {
 
 TEST(PlyBadInput, UnreadablePathsNameTheFile) {
   hes_test::TempDir dir;
-  ply::PlyReaderWriter plugin;
+  hes::ply::PlyReaderWriter plugin;
   const auto missing = plugin.readNode(dir / "missing.ply", {});
   EXPECT_EQ(missing.status(), sg::ReadStatus::NotFound);
   EXPECT_NE(missing.message().find("missing.ply"), std::string::npos) << missing.message();

@@ -92,7 +92,7 @@ void expectSameAsOsgconv(const ply_test::PlyTestFile& file, const std::string& n
   const OsgtGeometry osg = parseOsgconvOutput(hes_test::readText(output));
   ASSERT_FALSE(osg.corners.empty()) << hes_test::readText(output);
 
-  auto g = ply_test::geometryOf(ply::readPly(file.bytes(), input.string(), {}));
+  auto g = ply_test::geometryOf(hes::ply::readPly(file.bytes(), input.string(), {}));
   ASSERT_TRUE(g);
   EXPECT_EQ(g->vertices.size(), osg.vertexCount);
   std::vector<Corner> ours;

@@ -26,7 +26,7 @@ sg::Options noSmooth() {
 }
 
 sg::NodeResult read(const PlyTestFile& file, const sg::Options& options = noSmooth()) {
-  return ply::readPly(file.bytes(), "/some/folder/model.ply", options);
+  return hes::ply::readPly(file.bytes(), "/some/folder/model.ply", options);
 }
 
 void expectCubeCorners(const sg::Geometry& g) {
@@ -293,7 +293,7 @@ TEST(PlyReader, ToleratesCrLfHeadersCommentsAndBlankLines) {
       "property float x\r\nproperty float y\r\nproperty float z\r\nelement face 1\r\n"
       "property list uchar int vertex_indices\r\nend_header\r\n"
       "0 0 0\r\n1 0 0\r\n0 1 0\r\n3 0 1 2\r\n";
-  auto g = geometryOf(ply::readPly(text, "crlf.ply", noSmooth()));
+  auto g = geometryOf(hes::ply::readPly(text, "crlf.ply", noSmooth()));
   ASSERT_TRUE(g);
   EXPECT_EQ(g->vertices.size(), 3u);
   EXPECT_EQ(g->triangleCount(), 1u);
@@ -304,7 +304,7 @@ TEST(PlyReader, AsciiRecordsMayWrapAcrossLines) {
       "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
       "property float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n"
       "0 0 0 1 0\n0 0 1 0\n3 0\n1\n2";  // no final line break either
-  auto g = geometryOf(ply::readPly(text, "wrapped.ply", noSmooth()));
+  auto g = geometryOf(hes::ply::readPly(text, "wrapped.ply", noSmooth()));
   ASSERT_TRUE(g);
   EXPECT_EQ(g->vertices.at(2), glm::vec3(0, 1, 0));
   EXPECT_EQ(g->triangleCount(), 1u);

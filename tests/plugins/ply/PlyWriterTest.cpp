@@ -56,13 +56,13 @@ sg::ref_ptr<sg::Geometry> writeAndRead(const sg::Node& node, const sg::Options& 
                                        std::string* bytes = nullptr) {
   hes_test::TempDir dir;
   const fs::path file = dir / "written.ply";
-  const sg::WriteResult written = ply::writePly(node, file, options);
+  const sg::WriteResult written = hes::ply::writePly(node, file, options);
   EXPECT_TRUE(written.ok()) << written.message();
   const std::string text = hes_test::readText(file);
   if (bytes) *bytes = text;
   sg::Options noSmooth;
   noSmooth.set("ply.noSmooth", "1");
-  return geometryOf(ply::readPly(text, file.string(), noSmooth));
+  return geometryOf(hes::ply::readPly(text, file.string(), noSmooth));
 }
 
 void expectSameMesh(const sg::Geometry& a, const sg::Geometry& b) {
@@ -110,7 +110,7 @@ TEST(PlyWriter, BinaryLittleEndianLayoutIsAsDeclared) {
   g->vertices = {{1, 2, 3}, {4, 5, 6}, {7, 8, 9}};
   g->primitives.push_back(sg::PrimitiveSet::elements(sg::PrimitiveMode::Triangles, {2, 0, 1}));
   hes_test::TempDir dir;
-  ASSERT_TRUE(ply::writePly(*g, dir / "t.ply", {}).ok());
+  ASSERT_TRUE(hes::ply::writePly(*g, dir / "t.ply", {}).ok());
   const std::string bytes = hes_test::readText(dir / "t.ply");
   const std::string header =
       "ply\nformat binary_little_endian 1.0\ncomment written by HES\nelement vertex 3\n"
@@ -194,24 +194,24 @@ TEST(PlyWriter, PointCloudsHaveNoFaceElement) {
 
 TEST(PlyWriter, RefusesWhatItCannotWrite) {
   hes_test::TempDir dir;
-  const auto empty = ply::writePly(*sg::Group::create(), dir / "e.ply", {});
+  const auto empty = hes::ply::writePly(*sg::Group::create(), dir / "e.ply", {});
   EXPECT_EQ(empty.status(), sg::WriteStatus::Error);
   EXPECT_NE(empty.message().find("no geometry"), std::string::npos) << empty.message();
 
   auto bad = sg::Geometry::create();
   bad->vertices = {{0, 0, 0}};
   bad->primitives.push_back(sg::PrimitiveSet::elements(sg::PrimitiveMode::Triangles, {0, 0, 4}));
-  const auto index = ply::writePly(*bad, dir / "i.ply", {});
+  const auto index = hes::ply::writePly(*bad, dir / "i.ply", {});
   EXPECT_EQ(index.status(), sg::WriteStatus::Error);
   EXPECT_NE(index.message().find("uses vertex 4"), std::string::npos) << index.message();
 
   bad->primitives.clear();
   bad->vertices[0].y = std::nanf("");
-  const auto nan = ply::writePly(*bad, dir / "n.ply", {});
+  const auto nan = hes::ply::writePly(*bad, dir / "n.ply", {});
   EXPECT_EQ(nan.status(), sg::WriteStatus::Error);
   EXPECT_NE(nan.message().find("not finite"), std::string::npos) << nan.message();
 
-  const auto folder = ply::writePly(*makeMesh(3), dir / "no" / "such" / "folder.ply", {});
+  const auto folder = hes::ply::writePly(*makeMesh(3), dir / "no" / "such" / "folder.ply", {});
   EXPECT_EQ(folder.status(), sg::WriteStatus::Error);
   EXPECT_NE(folder.message().find("folder.ply"), std::string::npos) << folder.message();
 }
@@ -238,7 +238,7 @@ TEST(PlyWriter, HesConvConvertsPlyToPly) {
   EXPECT_EQ(text.rfind("ply\nformat ascii 1.0\n", 0), 0u);
   // The reader smoothed the cube, so the output has normals.
   EXPECT_NE(text.find("property float nx"), std::string::npos);
-  auto back = geometryOf(ply::readPly(text, "out.ply", {}));
+  auto back = geometryOf(hes::ply::readPly(text, "out.ply", {}));
   ASSERT_TRUE(back);
   EXPECT_EQ(back->triangleCount(), 12u);
 
