@@ -2,6 +2,8 @@
 
 #include <OpenImageIO/imageio.h>
 
+#include "OiioPixelType.h"
+
 #include <exception>
 #include <limits>
 #include <new>
@@ -18,18 +20,6 @@ sg::PixelType pixelTypeFor(OIIO::TypeDesc stored) {
   // Signed and wider integers are normalised by OpenImageIO ([-1,1] or [0,1]); float keeps the
   // sign and the range that neither 8 nor 16 unsigned bits could.
   return sg::PixelType::Float32;
-}
-
-OIIO::TypeDesc oiioType(sg::PixelType type) {
-  switch (type) {
-    case sg::PixelType::UInt8:
-      return OIIO::TypeDesc::UINT8;
-    case sg::PixelType::UInt16:
-      return OIIO::TypeDesc::UINT16;
-    case sg::PixelType::Float32:
-      return OIIO::TypeDesc::FLOAT;
-  }
-  return OIIO::TypeDesc::FLOAT;
 }
 
 std::string oiioMessage(std::string message, const char* fallback) {

@@ -2,6 +2,8 @@
 
 #include <OpenImageIO/imageio.h>
 
+#include "OiioPixelType.h"
+
 #include <exception>
 #include <new>
 
@@ -11,18 +13,6 @@
 namespace hes::image {
 
 namespace {
-
-OIIO::TypeDesc oiioType(sg::PixelType type) {
-  switch (type) {
-    case sg::PixelType::UInt8:
-      return OIIO::TypeDesc::UINT8;
-    case sg::PixelType::UInt16:
-      return OIIO::TypeDesc::UINT16;
-    case sg::PixelType::Float32:
-      return OIIO::TypeDesc::FLOAT;
-  }
-  return OIIO::TypeDesc::FLOAT;
-}
 
 // What the file will store. OpenImageIO would silently pick 8 bits for float PNG; 16 keeps more.
 OIIO::TypeDesc storedType(const std::string& extension, sg::PixelType type) {

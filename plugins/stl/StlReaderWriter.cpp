@@ -21,17 +21,10 @@ std::vector<sg::FormatInfo> StlReaderWriter::formats() const {
 
 sg::NodeResult StlReaderWriter::readNode(const std::filesystem::path& file,
                                          const sg::Options& options) const {
-  try {
-    std::error_code ec;
-    if (!std::filesystem::exists(file, ec)) return sg::NodeResult::notFound(file.string());
-    auto bytes = sg::readFileBytes(file);
-    if (auto* error = std::get_if<sg::Diagnostic>(&bytes))
-      return sg::NodeResult::failure(std::move(*error));
-    return readStl(std::get<std::string>(bytes), file.string(), options);
-  } catch (const std::exception& e) {
-    return sg::NodeResult::failure(
-        sg::Diagnostic::inFile(file.string(), std::string("cannot read STL: ") + e.what()));
-  }
+  return sg::parseFile<sg::NodeResult>(file,
+                                       [&](const std::string& bytes, const std::string& name) {
+                                         return readStl(bytes, name, options);
+                                       });
 }
 
 sg::WriteResult StlReaderWriter::writeNode(const sg::Node& node, const std::filesystem::path& file,

@@ -5,18 +5,6 @@
 namespace hes {
 
 namespace {
-const char* kindLabel(HesPluginKind kind) {
-  switch (kind) {
-    case HES_PLUGIN_READER_WRITER:
-      return "reader/writer";
-    case HES_PLUGIN_STAGE:
-      return "stage";
-    case HES_PLUGIN_DEVICE:
-      return "device";
-  }
-  return "?";
-}
-
 std::string capabilities(const sg::FormatInfo& f) {
   std::string s;
   auto add = [&s](bool on, const char* what) {
@@ -40,7 +28,7 @@ void printFormats(sg::Registry& registry, std::ostream& out) {
   out << '\n';
   if (plugins.empty()) out << "No plugins found.\n";
   for (const auto& p : plugins) {
-    out << p.name << " (" << kindLabel(p.kind) << ")";
+    out << p.name << " (" << sg::pluginKindName(p.kind) << ")";
     if (!p.description.empty()) out << ": " << p.description;
     out << "\n  loaded from " << (p.path.empty() ? std::string("code") : p.path.string()) << '\n';
     if (auto* rw = dynamic_cast<sg::ReaderWriter*>(p.instance.get())) {

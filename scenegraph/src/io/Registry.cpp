@@ -29,7 +29,9 @@ namespace {
 
 constexpr const char* kPluginPrefix = "hesplugin_";
 
-const char* kindName(std::uint32_t kind) {
+}  // namespace
+
+const char* pluginKindName(std::uint32_t kind) {
   switch (kind) {
     case HES_PLUGIN_READER_WRITER:
       return "reader/writer";
@@ -41,6 +43,8 @@ const char* kindName(std::uint32_t kind) {
       return nullptr;
   }
 }
+
+namespace {
 
 std::vector<std::string> splitWords(const char* text) {
   std::vector<std::string> words;
@@ -168,7 +172,8 @@ bool Registry::describeFromManifest(const fs::path& file) {
   auto bytes = readFileBytes(manifestFile, 1 << 16);
   if (!std::holds_alternative<std::string>(bytes)) return false;
   const auto manifest = parseManifest(std::get<std::string>(bytes));
-  if (!manifest || manifest->abiVersion != HES_PLUGIN_ABI_VERSION || !kindName(manifest->kind))
+  if (!manifest || manifest->abiVersion != HES_PLUGIN_ABI_VERSION ||
+      !pluginKindName(manifest->kind))
     return false;  // loading it gives the precise refusal
   PluginRecord record;
   record.name = manifest->name;
@@ -216,7 +221,7 @@ const HesPluginDescriptor* Registry::openLibrary(const fs::path& file) {
     dlclose(handle);
     return nullptr;
   }
-  if (!kindName(d->kind) || !d->name || !d->create) {
+  if (!pluginKindName(d->kind) || !d->name || !d->create) {
     problems_.push_back(file.string() + ": malformed descriptor");
     return nullptr;
   }
@@ -333,7 +338,7 @@ std::string Registry::describeSearch() const {
   out << "\nplugins found:";
   if (plugins_.empty()) out << " none";
   for (const auto& p : plugins_) {
-    out << "\n  " << p.name << " (" << kindName(p.kind) << ":";
+    out << "\n  " << p.name << " (" << pluginKindName(p.kind) << ":";
     for (const auto& h : p.handles)
       out << ' ' << h;
     out << ")";

@@ -1,21 +1,8 @@
 #include "sg/visitors/ComputeBoundsVisitor.h"
 
 #include "sg/nodes/Geometry.h"
-#include "sg/nodes/Group.h"
-#include "sg/nodes/Transform.h"
 
 namespace sg {
-
-void ComputeBoundsVisitor::apply(const Group& group) {
-  traverse(group);
-}
-
-void ComputeBoundsVisitor::apply(const Transform& transform) {
-  const glm::dmat4 saved = matrix_;
-  matrix_ = matrix_ * transform.matrix;
-  traverse(transform);
-  matrix_ = saved;
-}
 
 void ComputeBoundsVisitor::apply(const Geometry& geometry) {
   const BoundingBox& local = geometry.bound();
@@ -25,7 +12,7 @@ void ComputeBoundsVisitor::apply(const Geometry& geometry) {
     const glm::dvec3 corner((i & 1) ? local.max.x : local.min.x,
                             (i & 2) ? local.max.y : local.min.y,
                             (i & 4) ? local.max.z : local.min.z);
-    bound.expandBy(glm::dvec3(matrix_ * glm::dvec4(corner, 1.0)));
+    bound.expandBy(glm::dvec3(matrix() * glm::dvec4(corner, 1.0)));
   }
 }
 

@@ -1,23 +1,9 @@
 #include "sg/visitors/GeometryInstances.h"
 
-#include "sg/nodes/Group.h"
-#include "sg/nodes/Transform.h"
-
 namespace sg {
 
-void GeometryInstanceVisitor::apply(const Group& group) {
-  traverse(group);
-}
-
-void GeometryInstanceVisitor::apply(const Transform& transform) {
-  const glm::dmat4 saved = matrix_;
-  matrix_ = matrix_ * transform.matrix;
-  traverse(transform);
-  matrix_ = saved;
-}
-
 void GeometryInstanceVisitor::apply(const Geometry& geometry) {
-  instances.push_back(GeometryInstance{&geometry, matrix_});
+  instances.push_back(GeometryInstance{&geometry, matrix()});
 }
 
 std::vector<GeometryInstance> collectGeometryInstances(const Node& node, TraversalMode mode) {

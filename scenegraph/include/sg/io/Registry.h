@@ -102,6 +102,9 @@ class Registry {
   std::recursive_mutex mutex_;
 };
 
+// "reader/writer", "stage" or "device"; null for a kind this HES does not know.
+const char* pluginKindName(std::uint32_t kind);
+
 // Lower-case extension of a path without the dot ("liver.PLY" -> "ply").
 std::string extensionOf(const std::filesystem::path& file);
 

@@ -3,8 +3,8 @@
 #include <glm/glm.hpp>
 #include <vector>
 
-#include "sg/core/ConstVisitor.h"
 #include "sg/nodes/Geometry.h"
+#include "sg/visitors/AccumulatingVisitor.h"
 
 namespace sg {
 
@@ -17,19 +17,14 @@ struct GeometryInstance {
 
 // Every geometry under a node, in traversal order, with its accumulated transform. Writers of
 // single-mesh formats (PLY, STL) flatten a scene with it.
-class GeometryInstanceVisitor : public ConstVisitor {
+class GeometryInstanceVisitor : public AccumulatingVisitor {
  public:
-  using ConstVisitor::apply;
-  using ConstVisitor::ConstVisitor;
+  using AccumulatingVisitor::AccumulatingVisitor;
+  using AccumulatingVisitor::apply;
 
-  void apply(const Group& group) override;
-  void apply(const Transform& transform) override;
   void apply(const Geometry& geometry) override;
 
   std::vector<GeometryInstance> instances;
-
- private:
-  glm::dmat4 matrix_{1.0};
 };
 
 std::vector<GeometryInstance> collectGeometryInstances(
