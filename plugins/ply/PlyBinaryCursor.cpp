@@ -19,6 +19,30 @@ T load(const unsigned char* p, bool swap) {
   return value;
 }
 
+// The scalar at p, of the file's type, as a Result (integer types are exact in int64_t).
+template <class Result>
+Result loadAs(PlyScalarType type, const unsigned char* p, bool swap) {
+  switch (type) {
+    case PlyScalarType::Int8:
+      return Result(load<std::int8_t>(p, false));
+    case PlyScalarType::UInt8:
+      return Result(load<std::uint8_t>(p, false));
+    case PlyScalarType::Int16:
+      return Result(load<std::int16_t>(p, swap));
+    case PlyScalarType::UInt16:
+      return Result(load<std::uint16_t>(p, swap));
+    case PlyScalarType::Int32:
+      return Result(load<std::int32_t>(p, swap));
+    case PlyScalarType::UInt32:
+      return Result(load<std::uint32_t>(p, swap));
+    case PlyScalarType::Float32:
+      return Result(load<float>(p, swap));
+    case PlyScalarType::Float64:
+      return Result(load<double>(p, swap));
+  }
+  return Result(0);
+}
+
 }  // namespace
 
 PlyBinaryCursor::PlyBinaryCursor(std::string_view body, std::uint64_t bodyOffset, bool bigEndian,
@@ -43,32 +67,7 @@ const unsigned char* PlyBinaryCursor::take(PlyScalarType type) {
 bool PlyBinaryCursor::readNumber(PlyScalarType type, double& value) {
   const unsigned char* p = take(type);
   if (!p) return false;
-  switch (type) {
-    case PlyScalarType::Int8:
-      value = load<std::int8_t>(p, false);
-      break;
-    case PlyScalarType::UInt8:
-      value = load<std::uint8_t>(p, false);
-      break;
-    case PlyScalarType::Int16:
-      value = load<std::int16_t>(p, swap_);
-      break;
-    case PlyScalarType::UInt16:
-      value = load<std::uint16_t>(p, swap_);
-      break;
-    case PlyScalarType::Int32:
-      value = load<std::int32_t>(p, swap_);
-      break;
-    case PlyScalarType::UInt32:
-      value = load<std::uint32_t>(p, swap_);
-      break;
-    case PlyScalarType::Float32:
-      value = load<float>(p, swap_);
-      break;
-    case PlyScalarType::Float64:
-      value = load<double>(p, swap_);
-      break;
-  }
+  value = loadAs<double>(type, p, swap_);
   return true;
 }
 
@@ -80,28 +79,7 @@ bool PlyBinaryCursor::readInteger(PlyScalarType type, std::int64_t& value) {
   }
   const unsigned char* p = take(type);
   if (!p) return false;
-  switch (type) {
-    case PlyScalarType::Int8:
-      value = load<std::int8_t>(p, false);
-      break;
-    case PlyScalarType::UInt8:
-      value = load<std::uint8_t>(p, false);
-      break;
-    case PlyScalarType::Int16:
-      value = load<std::int16_t>(p, swap_);
-      break;
-    case PlyScalarType::UInt16:
-      value = load<std::uint16_t>(p, swap_);
-      break;
-    case PlyScalarType::Int32:
-      value = load<std::int32_t>(p, swap_);
-      break;
-    case PlyScalarType::UInt32:
-      value = load<std::uint32_t>(p, swap_);
-      break;
-    default:
-      break;
-  }
+  value = loadAs<std::int64_t>(type, p, swap_);
   return true;
 }
 
