@@ -1,1 +1,23 @@
-# libpipeline and the stage plugins arrive with the Pipeline issues.
+# libpipeline: volume and mesh types (and, with the Pipeline issues, the stage interface and the
+# runner); one folder per stage under stages/.
+find_package(OpenMesh REQUIRED)
+file(GLOB_RECURSE pipeline_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+add_library(pipeline SHARED ${pipeline_sources})
+add_library(HES::pipeline ALIAS pipeline)
+target_include_directories(pipeline PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+# OpenMesh's headers are not warning-clean under -Wpedantic; they are someone else's code.
+target_include_directories(pipeline SYSTEM PUBLIC ${OPENMESH_INCLUDE_DIRS})
+target_link_libraries(pipeline PUBLIC sg OpenMeshCore)
+set_target_properties(pipeline PROPERTIES VERSION ${PROJECT_VERSION}
+                                          SOVERSION ${PROJECT_VERSION_MAJOR})
+install(TARGETS pipeline EXPORT HESTargets LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(DIRECTORY include/pipeline DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+
+file(GLOB stage_dirs LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/stages/*)
+foreach(dir ${stage_dirs})
+  if(IS_DIRECTORY ${dir} AND EXISTS ${dir}/CMakeLists.txt)
+    add_subdirectory(${dir})
+  endif()
+endforeach()

@@ -1,0 +1,8 @@
+file(GLOB pipeline_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*Test.cpp)
+hes_add_test(pipeline_tests SOURCES ${pipeline_test_sources} LIBRARIES pipeline)
+file(GLOB pipeline_test_dirs LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/*)
+foreach(dir ${pipeline_test_dirs})
+  if(IS_DIRECTORY ${dir} AND EXISTS ${dir}/CMakeLists.txt)
+    add_subdirectory(${dir})
+  endif()
+endforeach()
