@@ -48,7 +48,10 @@ int convert(sg::Registry& registry, const ConvertRequest& request, std::ostream&
   }
   sg::ref_ptr<sg::Node> scene = read.object();
   if (request.smoothDegrees) {
-    sg::SmoothingVisitor smoother(*request.smoothDegrees * std::numbers::pi / 180.0);
+    // 180 must be exactly pi: only then does smoothing weld by position, as osgconv --smooth.
+    const double degrees = *request.smoothDegrees;
+    sg::SmoothingVisitor smoother(degrees == 180.0 ? std::numbers::pi
+                                                   : degrees * std::numbers::pi / 180.0);
     scene->accept(smoother);
   }
   sg::WriteResult written = registry.writeNode(*scene, request.output, request.options);
