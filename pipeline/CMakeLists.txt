@@ -21,3 +21,8 @@ foreach(dir ${stage_dirs})
     add_subdirectory(${dir})
   endif()
 endforeach()
+
+# zlib reads the compressed MetaImages that ITK-SNAP writes.
+find_package(ZLIB REQUIRED)
+target_link_libraries(pipeline PRIVATE ZLIB::ZLIB)
+target_compile_definitions(pipeline PRIVATE HES_HAVE_ZLIB)
