@@ -1,0 +1,21 @@
+#pragma once
+
+#include <cstdint>
+#include <glm/glm.hpp>
+#include <vector>
+
+namespace hes::pipeline::levelset {
+
+// Keeps the 6-connected components of (mask != 0) that hold one of the seeds; clears the rest.
+// Returns the number of voxels kept.
+std::size_t keepComponentsWithSeeds(std::vector<std::uint8_t>& mask, glm::ivec3 dims,
+                                    const std::vector<glm::ivec3>& seeds);
+
+// Sets every background voxel not 6-connected to the volume's border.
+void fillHoles3d(std::vector<std::uint8_t>& mask, glm::ivec3 dims);
+
+// Same in each slice k (4-connected to the slice border): vessels that reach the liver's
+// surface through other slices are no 3D holes but are holes in most axial slices.
+void fillHolesPerSlice(std::vector<std::uint8_t>& mask, glm::ivec3 dims);
+
+}  // namespace hes::pipeline::levelset

@@ -1,0 +1,58 @@
+#pragma once
+
+#include <glm/glm.hpp>
+#include <string>
+#include <variant>
+#include <vector>
+
+#include "pipeline/volume/Volume.h"
+#include "sg/core/ref_ptr.h"
+#include "sg/io/Diagnostic.h"
+
+namespace hes::pipeline {
+
+// Parameters of segmentThresholdLevelSet. Lengths are in millimetres so that one set of
+// defaults serves 0.74 mm CT voxels and 7.7 mm MRI slices alike.
+struct LevelSetParameters {
+  double lower = 0.0;
+  double upper = 0.0;
+  std::vector<glm::ivec3> seeds;  // voxel indices (i, j, k)
+
+  // Gaussian pre-smoothing of the image (mm); axes whose spacing exceeds 3 sigma are left alone.
+  double smoothingSigmaMm = 1.0;
+  // The speed ramps linearly from -1 to 1 over this fraction of the window at each threshold.
+  double rampFraction = 0.1;
+  // Initial front: the region grown from the seeds inside the window, opened by this radius so
+  // that bridges thinner than twice the radius to neighbouring organs are cut.
+  double openingRadiusMm = 10.0;
+  // Radius of the spheres around the seeds that are always part of the initial front.
+  double initialRadiusMm = 3.0;
+  double propagationWeight = 1.0;
+  double curvatureWeight = 2.0;  // mm: fronts with mean curvature above 1/weight stop growing
+  int maxIterations = 20;
+  double maxRmsChange = 0.002;  // mm per iteration, over the narrow band
+  int reinitInterval = 20;      // iterations between signed-distance re-initialisations
+  bool fillHoles = true;        // 3D holes, then holes in each axial slice
+  int threads = 2;
+};
+
+// What the segmentation did, for a stage's counts and log.
+struct LevelSetReport {
+  int iterations = 0;
+  double lastRmsChange = 0.0;
+  std::size_t initialVoxels = 0;  // in the initial front
+  std::size_t finalVoxels = 0;
+  double smoothingMs = 0, initialFrontMs = 0, evolutionMs = 0, finishMs = 0;
+  std::vector<std::string> warnings;  // e.g. a seed whose intensity lies outside the window
+};
+
+// Threshold level set in the manner of ITK's ThresholdSegmentationLevelSetImageFilter: speed
+// positive inside [lower, upper] and negative outside, a mean-curvature term, narrow-band update
+// on a signed distance in mm; then the inside component that holds the seeds, holes filled.
+// Errors: no seeds, a seed outside the volume, lower >= upper, every seed outside the window.
+// A seed outside the window alone is a warning in `report`.
+std::variant<sg::ref_ptr<LabelVolume>, sg::Diagnostic> segmentThresholdLevelSet(
+    const ImageVolume& image, const LevelSetParameters& parameters,
+    LevelSetReport* report = nullptr);
+
+}  // namespace hes::pipeline
