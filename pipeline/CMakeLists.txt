@@ -27,3 +27,9 @@ find_package(ZLIB REQUIRED)
 target_link_libraries(pipeline PRIVATE ZLIB::ZLIB)
 target_compile_definitions(pipeline PRIVATE HES_HAVE_ZLIB)
 add_subdirectory(phantom)
+
+# The runner reads presets and writes run reports as JSON (header-only).
+find_package(nlohmann_json REQUIRED)
+target_link_libraries(pipeline PRIVATE nlohmann_json::nlohmann_json)
+
+add_subdirectory(tools/hes-pipeline)

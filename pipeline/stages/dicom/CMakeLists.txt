@@ -11,3 +11,6 @@ target_include_directories(hes_stage_dicom_objects PUBLIC ${CMAKE_CURRENT_SOURCE
 # The headers live in /usr/include, a system folder, so their warnings stay quiet.
 target_link_libraries(hes_stage_dicom_objects PUBLIC pipeline
                       PRIVATE DCMTK::dcmdata DCMTK::dcmjpeg DCMTK::dcmjpls DCMTK::oflog)
+
+# The dicom stage plugin, loaded by name through sg::Registry.
+hes_add_plugin(dicom_stage SOURCES DicomStage.cpp LIBRARIES hes_stage_dicom_objects)

@@ -9,3 +9,6 @@ target_link_libraries(hes_stage_surface_objects PUBLIC pipeline)
 # The inner loops (blur taps, slice scans) need GCC's full vectoriser, which -O2 leaves cheap.
 set_source_files_properties(GaussianSmoothing.cpp MarchingCubes.cpp PROPERTIES
                             COMPILE_OPTIONS "$<$<NOT:$<CONFIG:Debug>>:-O3>")
+
+# The surface stage plugin, loaded by name through sg::Registry.
+hes_add_plugin(surface_stage SOURCES SurfaceStage.cpp LIBRARIES hes_stage_surface_objects)
