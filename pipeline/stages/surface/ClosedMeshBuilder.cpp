@@ -99,7 +99,7 @@ sg::ref_ptr<SurfaceMesh> ClosedMeshBuilder::build(const IndexedTriangles& soup,
     mesh.set_halfedge_handle(face, TriMesh::HalfedgeHandle(int(handle[3 * t])));
     for (std::size_t i = 0; i < 3; ++i) {
       const std::size_t h = 3 * t + i, next = 3 * t + (i + 1) % 3;
-      const TriMesh::HalfedgeHandle heh(int(handle[h]));
+      const TriMesh::HalfedgeHandle heh{int(handle[h])};
       mesh.set_vertex_handle(heh, TriMesh::VertexHandle(int(to(h))));
       mesh.set_face_handle(heh, face);
       mesh.set_next_halfedge_handle(heh, TriMesh::HalfedgeHandle(int(handle[next])));
