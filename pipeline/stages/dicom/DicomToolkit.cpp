@@ -6,6 +6,7 @@
 #include <dcmtk/dcmjpls/djdecode.h>
 #include <dcmtk/oflog/oflog.h>
 
+#include <cstdlib>
 #include <mutex>
 
 namespace hes::pipeline::dicom {
@@ -17,6 +18,13 @@ void initDicomToolkit() {
     DJDecoderRegistration::registerCodecs();
     DJLSDecoderRegistration::registerCodecs();
     DcmRLEDecoderRegistration::registerCodecs();
+    // Deregistered at exit, before DCMTK's own statics go, so the codec list is freed (and
+    // LeakSanitizer stays quiet). The plugin is never unloaded, so the handler stays mapped.
+    std::atexit([] {
+      DcmRLEDecoderRegistration::cleanup();
+      DJLSDecoderRegistration::cleanup();
+      DJDecoderRegistration::cleanup();
+    });
   });
 }
 
