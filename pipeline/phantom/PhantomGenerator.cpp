@@ -111,6 +111,29 @@ double background(const dvec3& p) {
   return kSoftTissue;
 }
 
+bool isViscus(double tissue) {
+  return tissue == kSpleen || tissue == kKidney || tissue == kStomach || tissue == kBowel;
+}
+
+// Organs touch the liver across a plane of fat (the peritoneal reflections, Morison's pouch),
+// a few millimetres thick: the only boundary the image shows between tissues of equal signal.
+constexpr double kFatPlaneMm = 3.0;
+
+// The noiseless signal at p: the liver (vessels inside it) blended into its surroundings over a
+// millimetre, as partial volume does.
+double tissueSignal(const dvec3& p) {
+  const double d = liverDistance(p);
+  double outside = background(p);
+  if (d > -1.0 && d < kFatPlaneMm && isViscus(outside)) outside = kFat;
+  double liver = kLiver;
+  if (d < 2.0) {
+    const double vw = std::clamp(0.5 - vesselDistance(p) / 1.5, 0.0, 1.0);
+    liver = vw * kVessel + (1.0 - vw) * kLiver;
+  }
+  const double w = std::clamp(0.5 - d / 1.5, 0.0, 1.0);
+  return w > 0.0 ? w * liver + (1.0 - w) * outside : outside;
+}
+
 // A slow multiplicative field: a second-order polynomial in the normalised coordinates, strongest
 // from the patient's right to left as a surface coil's falloff.
 double bias(const dvec3& u, double strength) {
@@ -142,6 +165,7 @@ Phantom generatePhantom(const PhantomOptions& options) {
   Phantom out;
   out.seed = options.seed;
   out.image = ImageVolume::create(g);
+  out.image->modality = "MR";
   out.truth = LabelVolume::create(g);
   std::vector<float> liverValues;
   std::vector<double> liverDist(g.voxelCount());
@@ -152,14 +176,10 @@ Phantom generatePhantom(const PhantomOptions& options) {
       for (int i = 0; i < g.dims.x; ++i) {
         const dvec3 p = g.indexToPhysical(dvec3(i, j, k));
         const double d = liverDistance(p);
-        double liver = kLiver;
-        if (d < 2.0) {
-          // Vessels blend over a millimetre, as partial volume does.
-          const double vw = std::clamp(0.5 - vesselDistance(p) / 1.5, 0.0, 1.0);
-          liver = vw * kVessel + (1.0 - vw) * kLiver;
-        }
-        const double w = std::clamp(0.5 - d / 1.5, 0.0, 1.0);
-        double signal = w > 0.0 ? w * liver + (1.0 - w) * background(p) : background(p);
+        // A slice integrates the signal across its thickness: sampled at three depths.
+        double signal = 0.0;
+        for (double t : {-1.0 / 3.0, 0.0, 1.0 / 3.0})
+          signal += tissueSignal(p + dvec3(g.direction[2]) * (t * g.spacing.z)) / 3.0;
         signal *= bias(p / half, options.biasStrength);
         // Rician: the magnitude of a complex signal with Gaussian noise in both channels.
         const double re = signal + options.noiseSigma * random.normal();

@@ -1,6 +1,7 @@
-# libFuzzer targets, one per `<name>_fuzz.cpp` whose plugin exists (hes_<name>_objects). Only in a
-# clang build with HES_FUZZ (configured with HES_SANITIZE too, so ASan and UBSan watch every
-# input). They run from scripts/run-fuzzers.sh, not from ctest: a fuzz run is timed, not a test.
+# libFuzzer targets, one per `<name>_fuzz.cpp` whose plugin exists (hes_<name>_objects), and
+# metaimage_fuzz for libpipeline's MetaImage reader. Only in a clang build with HES_FUZZ
+# (configured with HES_SANITIZE too, so ASan and UBSan watch every input). They run from
+# scripts/run-fuzzers.sh, not from ctest: a fuzz run is timed, not a test.
 if(NOT HES_FUZZ)
   return()
 endif()
@@ -9,7 +10,12 @@ file(GLOB fuzz_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_fuzz.cpp)
 foreach(source ${fuzz_sources})
   get_filename_component(file_name ${source} NAME_WE)
   string(REGEX REPLACE "_fuzz$" "" name ${file_name})
-  if(NOT TARGET hes_${name}_objects)
+  # The MetaImage reader is part of libpipeline, not a plugin.
+  if(name STREQUAL "metaimage")
+    set(fuzz_library pipeline)
+  elseif(TARGET hes_${name}_objects)
+    set(fuzz_library hes_${name}_objects)
+  else()
     message(STATUS "fuzz_${name}: skipped, no plugin target hes_${name}_objects")
     continue()
   endif()
@@ -17,5 +23,5 @@ foreach(source ${fuzz_sources})
   # -fsanitize=fuzzer brings libFuzzer's main; everything else is built with fuzzer-no-link.
   target_compile_options(fuzz_${name} PRIVATE -fsanitize=fuzzer)
   target_link_options(fuzz_${name} PRIVATE -fsanitize=fuzzer)
-  target_link_libraries(fuzz_${name} PRIVATE hes_${name}_objects sg)
+  target_link_libraries(fuzz_${name} PRIVATE ${fuzz_library} sg)
 endforeach()

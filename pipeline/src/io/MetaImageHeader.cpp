@@ -233,6 +233,12 @@ std::optional<sg::Diagnostic> HeaderParser::interpret(MetaImageHeader& h,
   if (!known)
     return error(*et, "unknown or unsupported ElementType '" + std::string(et->value) + "'");
 
+  if (const Field* m = find({"Modality"})) {
+    // Other and unknown values say nothing a stage could use; they are not errors.
+    for (std::string_view name : {"CT", "MR", "NM", "US"})
+      if (m->value == "MET_MOD_" + std::string(name)) h.modality = std::string(name);
+  }
+
   const Field* df = find({"ElementDataFile"});
   h.dataFile = std::string(df->value);
   h.dataFileLine = df->line;

@@ -47,7 +47,10 @@ std::optional<sg::Diagnostic> inflateData(std::string_view in, std::uint64_t exp
                                   "DimSize needs " + std::to_string(expected) +
                                       " bytes, more than " + std::to_string(in.size()) +
                                       " compressed bytes can hold");
-  out.assign(std::size_t(expected), '\0');
+  // The buffer grows with what the stream really holds, so a small file that claims a huge
+  // DimSize fails on its own bytes instead of first allocating (and zeroing) all of it.
+  out.assign(std::size_t(std::min<std::uint64_t>(expected, std::uint64_t(in.size()) * 4 + 65536)),
+             '\0');
   z_stream zs{};
   // 15 + 32: zlib or gzip stream, detected from its header.
   if (inflateInit2(&zs, 15 + 32) != Z_OK)
@@ -55,7 +58,9 @@ std::optional<sg::Diagnostic> inflateData(std::string_view in, std::uint64_t exp
   std::size_t inPos = 0;
   std::size_t outPos = 0;
   int rc = Z_OK;
-  while (rc == Z_OK && outPos < out.size()) {
+  while (rc == Z_OK && outPos < expected) {
+    if (outPos == out.size())
+      out.resize(std::size_t(std::min<std::uint64_t>(expected, std::uint64_t(out.size()) * 2)));
     const std::size_t inChunk = std::min<std::size_t>(in.size() - inPos, 1u << 30);
     const std::size_t outChunk = std::min<std::size_t>(out.size() - outPos, 1u << 30);
     zs.next_in = reinterpret_cast<Bytef*>(const_cast<char*>(in.data() + inPos));
@@ -77,7 +82,7 @@ std::optional<sg::Diagnostic> inflateData(std::string_view in, std::uint64_t exp
     return sg::Diagnostic::atByte(
         file, start + std::int64_t(inPos),
         "corrupt compressed data (zlib error " + std::to_string(rc) + ")");
-  if (outPos < out.size())
+  if (outPos < expected)
     return sg::Diagnostic::atByte(file, start + std::int64_t(inPos),
                                   "truncated compressed data: it gives " + std::to_string(outPos) +
                                       " of the " + std::to_string(expected) +
@@ -117,6 +122,18 @@ std::optional<sg::Diagnostic> locateData(const MetaImageHeader& h,
     if (!std::filesystem::exists(dataPath, ec))
       return sg::Diagnostic::at(headerName, h.dataFileLine, 1,
                                 "the data file " + raw.file + " does not exist");
+    // A header naming itself would give its own text as voxels; ITK writes LOCAL for that.
+    if (dataPath.lexically_normal() == headerPath.lexically_normal() ||
+        std::filesystem::equivalent(dataPath, headerPath, ec))
+      return sg::Diagnostic::at(headerName, h.dataFileLine, 1,
+                                "ElementDataFile names this header file itself (LOCAL is the "
+                                "way to keep the voxels in it)");
+    // A device or a pipe (/dev/zero, a FIFO) has no size to check against DimSize and may
+    // never end or block on open.
+    if (!std::filesystem::is_regular_file(dataPath, ec) &&
+        !std::filesystem::is_directory(dataPath, ec))
+      return sg::Diagnostic::at(headerName, h.dataFileLine, 1,
+                                "the data file " + raw.file + " is not a regular file");
     auto bytes = sg::readFileBytes(dataPath);
     if (auto* e = std::get_if<sg::Diagnostic>(&bytes)) return *e;
     raw.fileBytes = std::move(std::get<std::string>(bytes));
@@ -213,28 +230,37 @@ struct Loaded {
   RawData raw;
 };
 
-std::variant<Loaded, sg::Diagnostic> load(const std::filesystem::path& path) {
+// The header file's bytes when the caller has them (the FromMemory reads); nullopt: read `path`.
+using Source = std::optional<std::string_view>;
+
+std::variant<Loaded, sg::Diagnostic> load(const std::filesystem::path& path, Source source) {
   const std::string name = path.string();
-  std::error_code ec;
-  if (!std::filesystem::exists(path, ec)) return sg::Diagnostic::inFile(name, "does not exist");
-  auto bytes = sg::readFileBytes(path);
-  if (auto* e = std::get_if<sg::Diagnostic>(&bytes)) return *e;
+  std::string bytes;
+  if (source) {
+    bytes = std::string(*source);
+  } else {
+    std::error_code ec;
+    if (!std::filesystem::exists(path, ec)) return sg::Diagnostic::inFile(name, "does not exist");
+    auto read = sg::readFileBytes(path);
+    if (auto* e = std::get_if<sg::Diagnostic>(&read)) return *e;
+    bytes = std::move(std::get<std::string>(read));
+  }
   Loaded out;
-  auto parsed = parseMetaImageHeader(std::get<std::string>(bytes), name);
+  auto parsed = parseMetaImageHeader(bytes, name);
   if (auto* e = std::get_if<sg::Diagnostic>(&parsed)) return *e;
   out.header = std::move(std::get<MetaImageHeader>(parsed));
-  if (auto e = locateData(out.header, path, std::move(std::get<std::string>(bytes)), out.raw))
-    return *e;
+  if (auto e = locateData(out.header, path, std::move(bytes), out.raw)) return *e;
   return out;
 }
 
-std::variant<sg::ref_ptr<ImageVolume>, sg::Diagnostic> readImage(
-    const std::filesystem::path& path) {
-  auto loaded = load(path);
+std::variant<sg::ref_ptr<ImageVolume>, sg::Diagnostic> readImage(const std::filesystem::path& path,
+                                                                 Source source) {
+  auto loaded = load(path, source);
   if (auto* e = std::get_if<sg::Diagnostic>(&loaded)) return *e;
   const Loaded& l = std::get<Loaded>(loaded);
   auto volume = ImageVolume::create();
   volume->geometry = l.header.geometry;
+  volume->modality = l.header.modality;
   volume->voxels.resize(volume->geometry.voxelCount());
   float* out = volume->voxels.data();
   const std::string_view bytes = l.raw.bytes();
@@ -250,13 +276,14 @@ std::variant<sg::ref_ptr<ImageVolume>, sg::Diagnostic> readImage(
   return volume;
 }
 
-std::variant<sg::ref_ptr<LabelVolume>, sg::Diagnostic> readLabel(
-    const std::filesystem::path& path) {
-  auto loaded = load(path);
+std::variant<sg::ref_ptr<LabelVolume>, sg::Diagnostic> readLabel(const std::filesystem::path& path,
+                                                                 Source source) {
+  auto loaded = load(path, source);
   if (auto* e = std::get_if<sg::Diagnostic>(&loaded)) return *e;
   const Loaded& l = std::get<Loaded>(loaded);
   auto volume = LabelVolume::create();
   volume->geometry = l.header.geometry;
+  volume->modality = l.header.modality;
   volume->voxels.resize(volume->geometry.voxelCount());
   std::uint8_t* out = volume->voxels.data();
   std::size_t bad = 0;
@@ -285,9 +312,10 @@ std::variant<sg::ref_ptr<LabelVolume>, sg::Diagnostic> readLabel(
 }
 
 template <class Read>
-auto guarded(const std::filesystem::path& path, Read&& read) -> decltype(read(path)) {
+auto guarded(const std::filesystem::path& path, Source source, Read&& read)
+    -> decltype(read(path, source)) {
   try {
-    return read(path);
+    return read(path, source);
   } catch (const std::exception& e) {
     return sg::Diagnostic::inFile(path.string(), std::string("cannot read: ") + e.what());
   }
@@ -297,12 +325,22 @@ auto guarded(const std::filesystem::path& path, Read&& read) -> decltype(read(pa
 
 std::variant<sg::ref_ptr<ImageVolume>, sg::Diagnostic> readImageVolume(
     const std::filesystem::path& path) {
-  return guarded(path, readImage);
+  return guarded(path, std::nullopt, readImage);
 }
 
 std::variant<sg::ref_ptr<LabelVolume>, sg::Diagnostic> readLabelVolume(
     const std::filesystem::path& path) {
-  return guarded(path, readLabel);
+  return guarded(path, std::nullopt, readLabel);
+}
+
+std::variant<sg::ref_ptr<ImageVolume>, sg::Diagnostic> readImageVolumeFromMemory(
+    std::string_view bytes, const std::filesystem::path& path) {
+  return guarded(path, bytes, readImage);
+}
+
+std::variant<sg::ref_ptr<LabelVolume>, sg::Diagnostic> readLabelVolumeFromMemory(
+    std::string_view bytes, const std::filesystem::path& path) {
+  return guarded(path, bytes, readLabel);
 }
 
 }  // namespace hes::pipeline

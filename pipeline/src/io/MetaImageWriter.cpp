@@ -59,7 +59,8 @@ std::optional<sg::Diagnostic> validate(const VolumeGeometry& g, std::size_t voxe
   return std::nullopt;
 }
 
-std::string header(const VolumeGeometry& g, MetaElementType type, const std::string& dataFile) {
+std::string header(const VolumeGeometry& g, MetaElementType type, const std::string& dataFile,
+                   const std::string& modality) {
   std::string h;
   auto line = [&h](const char* key, const std::string& value) {
     h += key;
@@ -82,6 +83,8 @@ std::string header(const VolumeGeometry& g, MetaElementType type, const std::str
   line("CenterOfRotation", "0 0 0");
   const std::string orientation = anatomicalOrientation(g.direction);
   if (!orientation.empty()) line("AnatomicalOrientation", orientation);
+  for (const char* known : {"CT", "MR", "NM", "US"})
+    if (modality == known) line("Modality", std::string("MET_MOD_") + known);
   line("ElementSpacing", triple(g.spacing));
   line("DimSize",
        std::to_string(g.dims.x) + " " + std::to_string(g.dims.y) + " " + std::to_string(g.dims.z));
@@ -114,7 +117,7 @@ std::optional<sg::Diagnostic> write(const Volume<T>& volume, MetaElementType typ
   std::error_code ec;
   if (ext == ".mha") {
     const auto tmp = sg::temporarySibling(path);
-    if (!writeParts(tmp, header(volume.geometry, type, "LOCAL"), data)) {
+    if (!writeParts(tmp, header(volume.geometry, type, "LOCAL", volume.modality), data)) {
       std::filesystem::remove(tmp, ec);
       return sg::Diagnostic::inFile(name, "cannot write");
     }
@@ -135,7 +138,8 @@ std::optional<sg::Diagnostic> write(const Volume<T>& volume, MetaElementType typ
     return sg::Diagnostic::inFile(name, why);
   };
   if (!writeParts(tmpRaw, data, {})) return fail("cannot write " + rawPath.string());
-  if (!writeParts(tmpHeader, header(volume.geometry, type, rawPath.filename().string()), {}))
+  if (!writeParts(tmpHeader,
+                  header(volume.geometry, type, rawPath.filename().string(), volume.modality), {}))
     return fail("cannot write");
   std::filesystem::rename(tmpRaw, rawPath, ec);
   if (ec) return fail("cannot write " + rawPath.string() + ": " + ec.message());

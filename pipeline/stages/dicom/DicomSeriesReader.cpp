@@ -131,6 +131,7 @@ DicomReadResult readSeries(const fs::path& folder, const DicomReadOptions& optio
   }
 
   auto volume = ImageVolume::create(stack.geometry);
+  volume->modality = first.modality;
   const std::size_t plane = std::size_t(first.columns) * std::size_t(first.rows);
   std::vector<unsigned char> scratch;
   for (std::size_t k = 0; k < stack.order.size(); ++k) {

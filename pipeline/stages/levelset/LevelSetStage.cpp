@@ -33,6 +33,11 @@ class LevelSetStage : public Stage {
          "opening of the initial front: cuts bridges to neighbours thinner than twice this"},
         {"initial_radius_mm", ParameterType::Double, text(d.initialRadiusMm),
          "spheres around the seeds always inside the initial front"},
+        {"refine_window", ParameterType::String, "auto",
+         "auto|on|off: raise lower to the organ's median - lower_spreads robust spreads (auto: "
+         "MR yes, CT no)"},
+        {"lower_spreads", ParameterType::Double, text(d.lowerSpreads),
+         "robust spreads below the organ's median that the refined lower threshold lies"},
         {"propagation_weight", ParameterType::Double, text(d.propagationWeight),
          "weight of the threshold speed"},
         {"curvature_weight", ParameterType::Double, text(d.curvatureWeight),
@@ -78,6 +83,15 @@ class LevelSetStage : public Stage {
       number("initial_radius_mm", p.initialRadiusMm);
       number("propagation_weight", p.propagationWeight);
       number("curvature_weight", p.curvatureWeight);
+      number("lower_spreads", p.lowerSpreads);
+      if (const std::string& r = values.at("refine_window"); r == "auto")
+        p.refineWindow = WindowRefinement::Auto;
+      else if (r == "on" || r == "true")
+        p.refineWindow = WindowRefinement::On;
+      else if (r == "off" || r == "false")
+        p.refineWindow = WindowRefinement::Off;
+      else
+        bad = "refine_window";
       number("max_rms_change", p.maxRmsChange);
       integer("max_iterations", p.maxIterations);
       integer("threads", p.threads);
@@ -113,13 +127,12 @@ class LevelSetStage : public Stage {
         return result;
       }
       result.output = std::get<sg::ref_ptr<LabelVolume>>(segmented);
-      result.counts = {{"iterations", report.iterations},
-                       {"initial_voxels", double(report.initialVoxels)},
-                       {"voxels", double(report.finalVoxels)},
-                       {"smoothing_ms", report.smoothingMs},
-                       {"initial_front_ms", report.initialFrontMs},
-                       {"evolution_ms", report.evolutionMs},
-                       {"finish_ms", report.finishMs}};
+      result.counts = {
+          {"iterations", report.iterations},      {"initial_voxels", double(report.initialVoxels)},
+          {"voxels", double(report.finalVoxels)}, {"organ_median", report.organMedian},
+          {"organ_spread", report.organSpread},   {"refined_lower", report.refinedLower},
+          {"smoothing_ms", report.smoothingMs},   {"initial_front_ms", report.initialFrontMs},
+          {"evolution_ms", report.evolutionMs},   {"finish_ms", report.finishMs}};
       progress.progress(1.0);
     } catch (const std::exception& e) {
       result.error = sg::Diagnostic::inFile("levelset", e.what());

@@ -72,6 +72,32 @@ void fillHoles3d(std::vector<std::uint8_t>& mask, glm::ivec3 dims) {
     v = v == 2 ? 0 : 1;
 }
 
+void fillSmallHoles(std::vector<std::uint8_t>& mask, glm::ivec3 dims, std::size_t maxVoxels) {
+  for (auto& v : mask)
+    v = v ? 1 : 0;
+  std::vector<std::size_t> queue;
+  const std::size_t sy = std::size_t(dims.x), sz = sy * std::size_t(dims.y);
+  for (std::size_t start = 0; start < mask.size(); ++start) {
+    if (mask[start] != 0) continue;
+    queue.assign(1, start);
+    mask[start] = 2;
+    flood(mask, dims, queue, 0, 2, false);
+    bool border = false;
+    for (std::size_t p : queue) {
+      int i = int(p % sy), j = int(p / sy % std::size_t(dims.y)), k = int(p / sz);
+      if (i == 0 || j == 0 || k == 0 || i + 1 == dims.x || j + 1 == dims.y || k + 1 == dims.z) {
+        border = true;
+        break;
+      }
+    }
+    if (!border && queue.size() <= maxVoxels)
+      for (std::size_t p : queue)
+        mask[p] = 1;
+  }
+  for (auto& v : mask)
+    v = v == 1 ? 1 : 0;
+}
+
 void fillHolesPerSlice(std::vector<std::uint8_t>& mask, glm::ivec3 dims) {
   for (auto& v : mask)
     v = v ? 1 : 0;

@@ -14,8 +14,10 @@ std::size_t keepComponentsWithSeeds(std::vector<std::uint8_t>& mask, glm::ivec3 
 // Sets every background voxel not 6-connected to the volume's border.
 void fillHoles3d(std::vector<std::uint8_t>& mask, glm::ivec3 dims);
 
-// Same in each slice k (4-connected to the slice border): vessels that reach the liver's
-// surface through other slices are no 3D holes but are holes in most axial slices.
+// Sets the background components (6-connected) of at most maxVoxels that do not reach the border.
+void fillSmallHoles(std::vector<std::uint8_t>& mask, glm::ivec3 dims, std::size_t maxVoxels);
+// Same as fillHoles3d in each slice k (4-connected to the slice border): vessels that reach the
+// liver's surface through other slices are no 3D holes but are holes in most axial slices.
 void fillHolesPerSlice(std::vector<std::uint8_t>& mask, glm::ivec3 dims);
 
 }  // namespace hes::pipeline::levelset

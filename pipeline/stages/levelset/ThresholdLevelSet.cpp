@@ -202,6 +202,43 @@ class NarrowBandEvolution {
   std::vector<std::uint32_t> band_;
 };
 
+constexpr double kMinSpreadFraction = 0.05;  // of the window's width
+constexpr double kNoiseHoleMm3 = 100.0;      // a noise pit, not a vessel or a neighbour
+
+struct Statistics {
+  double median = 0.0, spread = 0.0;
+};
+
+// Median and 1.4826 x the median absolute deviation (the standard deviation, for a normal
+// distribution) of the image over a mask; robust to the few neighbour voxels a core may hold.
+std::optional<Statistics> robustStatistics(const std::vector<float>& image, const Mask& mask) {
+  std::vector<float> values;
+  for (std::size_t q = 0; q < mask.size(); ++q)
+    if (mask[q]) values.push_back(image[q]);
+  if (values.size() < 64) return std::nullopt;
+  const auto mid = values.begin() + std::ptrdiff_t(values.size() / 2);
+  std::nth_element(values.begin(), mid, values.end());
+  Statistics s;
+  s.median = *mid;
+  for (float& v : values)
+    v = std::abs(v - float(s.median));
+  std::nth_element(values.begin(), mid, values.end());
+  s.spread = 1.4826 * double(*mid);
+  return s;
+}
+
+// Hounsfield units are calibrated: a CT window is taken as given (the liver's dark lesions and
+// fissures lie inside it on purpose). MR signal has no absolute scale and a coil's bias: an MR
+// window is an estimate, generous on the dark side where bowel, vessels and the hilum lie.
+// Without a modality, an image reaching below -500 is taken to be in Hounsfield units.
+bool refinesWindow(const ImageVolume& image, const LevelSetParameters& p) {
+  if (p.refineWindow != WindowRefinement::Auto) return p.refineWindow == WindowRefinement::On;
+  if (p.lowerSpreads <= 0) return false;
+  if (image.modality == "CT") return false;
+  if (!image.modality.empty()) return true;
+  return *std::min_element(image.voxels.begin(), image.voxels.end()) >= -500.0f;
+}
+
 double msSince(std::chrono::steady_clock::time_point& t) {
   auto now = std::chrono::steady_clock::now();
   double ms = std::chrono::duration<double, std::milli>(now - t).count();
@@ -298,11 +335,13 @@ std::variant<sg::ref_ptr<LabelVolume>, sg::Diagnostic> segmentThresholdLevelSet(
     roiSeeds.push_back(s - roi.begin);
 
   // Opening by the radius: erode, keep the eroded parts near the seeds, dilate back inside the
-  // grown region. Cuts the thin bridges through which a window-connected region leaks.
-  if (p.openingRadiusMm > 0) {
+  // grown region. Cuts the thin bridges through which a window-connected region leaks. Returns
+  // the eroded core.
+  const auto open = [&](Mask& mask) {
+    if (p.openingRadiusMm <= 0) return mask;
     float r2 = float(p.openingRadiusMm * p.openingRadiusMm);
-    std::vector<float> toOutside = levelset::squaredDistanceTo(region, roi.dims, h, 0, threads);
-    Mask core(region.size());
+    std::vector<float> toOutside = levelset::squaredDistanceTo(mask, roi.dims, h, 0, threads);
+    Mask core(mask.size());
     for (std::size_t q = 0; q < core.size(); ++q)
       core[q] = toOutside[q] > r2 ? 1 : 0;
     // A seed near the organ's edge is not in the core: start from the deepest voxel nearby.
@@ -325,9 +364,37 @@ std::variant<sg::ref_ptr<LabelVolume>, sg::Diagnostic> segmentThresholdLevelSet(
     }
     levelset::keepComponentsWithSeeds(core, roi.dims, coreSeeds);
     std::vector<float> toCore = levelset::squaredDistanceTo(core, roi.dims, h, 1, threads);
-    for (std::size_t q = 0; q < region.size(); ++q)
-      region[q] = region[q] && toCore[q] <= r2 * 1.0001f ? 1 : 0;
+    for (std::size_t q = 0; q < mask.size(); ++q)
+      mask[q] = mask[q] && toCore[q] <= r2 * 1.0001f ? 1 : 0;
+    return core;
+  };
+  // The organ's own statistics refine the lower threshold (see refinesWindow): voxels of the
+  // window region darker than the core's median by lowerSpreads robust spreads leave it, and a
+  // second opening cuts what still bridges to neighbours through them. The speed below keeps
+  // the given window, so the evolution takes back the organ's own dark rim.
+  bool refined = false;
+  if (refinesWindow(image, p)) {
+    Mask first = region;
+    const Mask core = open(first);
+    if (auto stats = robustStatistics(roiSmooth, core)) {
+      // A noiseless image has no spread: the floor keeps the organ's own rim in the window.
+      const double spread = std::max(stats->spread, kMinSpreadFraction * (p.upper - p.lower));
+      report.organMedian = stats->median;
+      report.organSpread = spread;
+      report.refinedLower = std::max(p.lower, stats->median - p.lowerSpreads * spread);
+      const float bound = float(report.refinedLower);
+      for (std::size_t q = 0; q < region.size(); ++q)
+        region[q] = region[q] && roiSmooth[q] >= bound ? 1 : 0;
+      // Noise dips below the bound inside the organ; as holes they would erode the core away.
+      // Only small ones: filling a large cavity can close a ring of neighbours onto the organ.
+      levelset::fillSmallHoles(region, roi.dims,
+                               std::size_t(std::ceil(kNoiseHoleMm3 / (h.x * h.y * h.z))));
+      refined = true;
+    } else {
+      region = std::move(first);
+    }
   }
+  if (refined || !refinesWindow(image, p)) open(region);
   // Spheres around the seeds, so that every seed starts inside the front.
   std::vector<glm::ivec3> sphereVoxels;
   {

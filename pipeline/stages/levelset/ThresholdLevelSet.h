@@ -11,6 +11,8 @@
 
 namespace hes::pipeline {
 
+enum class WindowRefinement { Auto, On, Off };
+
 // Parameters of segmentThresholdLevelSet. Lengths are in millimetres so that one set of
 // defaults serves 0.74 mm CT voxels and 7.7 mm MRI slices alike.
 struct LevelSetParameters {
@@ -27,6 +29,11 @@ struct LevelSetParameters {
   double openingRadiusMm = 10.0;
   // Radius of the spheres around the seeds that are always part of the initial front.
   double initialRadiusMm = 3.0;
+  // Refining the lower threshold from the organ's own statistics: median - lowerSpreads x the
+  // robust spread of the smoothed image over the opened initial front's core, where that is above
+  // `lower`. Auto: for MR (uncalibrated signal), not for CT (Hounsfield units).
+  WindowRefinement refineWindow = WindowRefinement::Auto;
+  double lowerSpreads = 2.75;
   double propagationWeight = 1.0;
   double curvatureWeight = 2.0;  // mm: fronts with mean curvature above 1/weight stop growing
   int maxIterations = 20;
@@ -42,6 +49,8 @@ struct LevelSetReport {
   double lastRmsChange = 0.0;
   std::size_t initialVoxels = 0;  // in the initial front
   std::size_t finalVoxels = 0;
+  // The core's statistics and the refined lower threshold, when the window was refined.
+  double organMedian = 0.0, organSpread = 0.0, refinedLower = 0.0;
   double smoothingMs = 0, initialFrontMs = 0, evolutionMs = 0, finishMs = 0;
   std::vector<std::string> warnings;  // e.g. a seed whose intensity lies outside the window
 };

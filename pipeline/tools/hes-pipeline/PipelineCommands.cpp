@@ -3,16 +3,22 @@
 #include <charconv>
 #include <cstdio>
 #include <filesystem>
+#include <nlohmann/json.hpp>
 #include <system_error>
 
+#include "CaseFile.h"
+#include "MaskComparison.h"
+#include "OutputFiles.h"
+#include "Phantom.h"
 #include "TerminalProgress.h"
 #include "pipeline/io/MetaImage.h"
-#include "pipeline/mesh/SurfaceMeshGeometry.h"
 #include "pipeline/stage/Parameters.h"
 #include "pipeline/stage/Runner.h"
 
 namespace hes::pipeline {
 namespace {
+
+namespace fs = std::filesystem;
 
 // The shortest text that reads back as the same double, so the report shows 593.2, not
 // 593.20000000000005.
@@ -31,45 +37,8 @@ std::vector<std::pair<std::string, std::string>> versions() {
   return {{"hes", HES_VERSION}};
 }
 
-// A stage's output to the file its extension names: volumes as MetaImage, meshes through the
-// registry's writers. Both write through a temporary sibling, so a failure leaves no file.
-std::optional<sg::Diagnostic> save(const sg::ref_ptr<sg::Object>& object,
-                                   const std::filesystem::path& file, sg::Registry& registry) {
-  if (const auto* mask = dynamic_cast<const LabelVolume*>(object.get())) {
-    return writeMetaImage(*mask, file);
-  }
-  if (const auto* image = dynamic_cast<const ImageVolume*>(object.get())) {
-    return writeMetaImage(*image, file);
-  }
-  if (const auto* mesh = dynamic_cast<const SurfaceMesh*>(object.get())) {
-    auto written = registry.writeNode(*toGeometry(*mesh), file);
-    if (!written.ok()) return written.error();
-    return std::nullopt;
-  }
-  return sg::Diagnostic::inFile(file.string(), "nothing to write");
-}
-
-// Refuses an output whose format nothing writes before a long run, not after it.
-std::optional<std::string> checkWritable(const std::filesystem::path& file, DataType type,
-                                         sg::Registry& registry) {
-  const std::string extension = file.extension().string();
-  if (type == DataType::SurfaceMesh) {
-    const std::string bare = extension.empty() ? "" : extension.substr(1);
-    if (!registry.findReaderWriter(bare, true, false)) {
-      return file.string() + ": no mesh writer for '" + extension + "'";
-    }
-  } else if (extension != ".mha" && extension != ".mhd") {
-    return file.string() + ": volumes are written as .mha or .mhd";
-  }
-  return std::nullopt;
-}
-
-void removeQuietly(const std::vector<std::filesystem::path>& files) {
-  for (const auto& file : files) {
-    std::error_code ec;
-    std::filesystem::remove(file, ec);
-  }
-}
+// The parameters a source stage reads its input from: dicom's folder, volume's file.
+constexpr const char* kInputParameters[] = {"folder", "file"};
 
 struct LoadedChain {
   std::vector<sg::ref_ptr<Stage>> stages;
@@ -90,6 +59,60 @@ void printWarnings(const RunOutcome& outcome, bool quiet) {
   for (const auto& warning : outcome.warnings) {
     std::fprintf(stderr, "hes-pipeline: warning: %s\n", warning.format().c_str());
   }
+}
+
+class SilentObserver : public RunObserver {
+ public:
+  void stageStarted(std::size_t, std::size_t, const std::string&) override {}
+  void stageFinished(std::size_t, const std::string&, double, bool) override {}
+};
+
+// A reference mask: a MetaImage, or a DICOM series of a mask (IRCADb's 0/255 slices) read
+// through the dicom stage, every non-zero voxel inside.
+std::variant<sg::ref_ptr<LabelVolume>, sg::Diagnostic> readTruthMask(const fs::path& path,
+                                                                     sg::Registry& registry) {
+  std::error_code ec;
+  if (!fs::is_directory(path, ec)) return readLabelVolume(path);
+  LoadedChain chain;
+  if (auto error = load(registry, "dicom", {{"folder", path.string()}}, chain)) return *error;
+  SilentObserver silent;
+  RunOutcome outcome = runChain(chain.stages, chain.parameters, {}, silent);
+  if (!outcome.ok()) return *outcome.error;
+  const auto* image = dynamic_cast<const ImageVolume*>(outcome.outputs.back().get());
+  if (!image) return sg::Diagnostic::inFile(path.string(), "no mask volume read");
+  auto mask = LabelVolume::create(image->geometry, std::uint8_t(0));
+  for (std::size_t n = 0; n < image->voxels.size(); ++n)
+    mask->voxels[n] = image->voxels[n] != 0.0f;
+  return mask;
+}
+
+// The report, with the comparison against the truth when there is one.
+std::string segmentReport(const RunOutcome& outcome, const std::string& inputHash,
+                          const LabelVolume* mask, const std::optional<MaskComparison>& compared) {
+  auto report = nlohmann::json::parse(reportJson(outcome, inputHash, versions()));
+  if (mask) report["volume_ml"] = maskVolumeMl(*mask);
+  if (compared) {
+    report["dice"] = compared->dice;
+    report["truth_volume_ml"] = compared->truthVolumeMl;
+  }
+  return report.dump(2) + "\n";
+}
+
+// Fills what --case supplies and the command line left out.
+std::optional<std::string> applyCase(SegmentArguments& a) {
+  auto read = readCaseFile(a.caseDir);
+  if (auto* error = std::get_if<sg::Diagnostic>(&read)) return error->format();
+  const auto& c = std::get<CaseFile>(read);
+  a.dicom = c.series.string();
+  if (a.seeds.empty() && a.seedsMm.empty()) {
+    for (const auto& s : c.seeds)
+      a.seeds.push_back(formatIVec3List({s}));
+  }
+  if (!a.haveLower) a.lower = c.lower;
+  if (!a.haveUpper) a.upper = c.upper;
+  a.haveLower = a.haveUpper = true;
+  if (a.truth.empty() && !c.groundTruth.empty()) a.truth = c.groundTruth.string();
+  return std::nullopt;
 }
 
 }  // namespace
@@ -114,13 +137,13 @@ int listStages() {
   return 0;
 }
 
-int runPreset(const std::string& preset, const std::string& report, bool quiet) {
-  auto steps = readPreset(preset);
-  if (auto* error = std::get_if<sg::Diagnostic>(&steps)) return fail(error->format());
+int runPreset(const RunArguments& a) {
+  auto read = readPreset(a.preset);
+  if (auto* error = std::get_if<sg::Diagnostic>(&read)) return fail(error->format());
+  auto steps = std::get<std::vector<ChainStep>>(read);
   sg::Registry registry;
   LoadedChain chain;
-  std::vector<std::filesystem::path> inputs{preset};
-  for (const auto& step : std::get<std::vector<ChainStep>>(steps)) {
+  for (const auto& step : steps) {
     if (auto error = load(registry, step.stage, step.parameters, chain))
       return fail(error->format());
     if (!step.save.empty()) {
@@ -128,28 +151,49 @@ int runPreset(const std::string& preset, const std::string& report, bool quiet) 
         return fail(*bad);
       }
     }
-    for (const char* key : {"folder", "volume"}) {
-      if (auto found = step.parameters.find(key); found != step.parameters.end()) {
-        inputs.emplace_back(found->second);
+  }
+  if (!a.input.empty()) {
+    // The parameter the first stage reads from, so one preset serves every case folder.
+    std::string target;
+    for (const auto& spec : chain.stages.front()->parameters()) {
+      for (const char* name : kInputParameters) {
+        if (spec.name == name) target = name;
       }
     }
+    if (target.empty()) {
+      return fail("--input: the first stage, '" + steps.front().stage +
+                  "', reads no folder or file");
+    }
+    chain.parameters.front()[target] = a.input;
   }
-  TerminalProgress progress(quiet);
+  std::vector<fs::path> inputs{a.preset};
+  for (const auto& values : chain.parameters) {
+    for (const char* key : kInputParameters) {
+      if (auto found = values.find(key); found != values.end()) inputs.emplace_back(found->second);
+    }
+  }
+  if (!a.keep.empty()) {
+    if (auto bad = prepareKeepFolder(a.keep)) return fail(*bad);
+  }
+  TerminalProgress progress(a.quiet);
   RunOutcome outcome = runChain(chain.stages, chain.parameters, {}, progress);
-  printWarnings(outcome, quiet);
+  printWarnings(outcome, a.quiet);
+  std::vector<fs::path> written;
+  // The stages that ran are kept even when a later one failed: that is when they are looked at.
+  if (!a.keep.empty()) {
+    if (auto error = keepOutputs(outcome, a.keep, registry, written)) return fail(error->format());
+  }
   if (!outcome.ok()) return fail(outcome.error->format());
-  std::vector<std::filesystem::path> written;
-  const auto& list = std::get<std::vector<ChainStep>>(steps);
-  for (std::size_t n = 0; n < list.size(); ++n) {
-    if (list[n].save.empty()) continue;
-    if (auto error = save(outcome.outputs[n], list[n].save, registry)) {
+  for (std::size_t n = 0; n < steps.size(); ++n) {
+    if (steps[n].save.empty()) continue;
+    if (auto error = saveOutput(outcome.outputs[n], steps[n].save, registry)) {
       removeQuietly(written);
       return fail(error->format());
     }
-    written.emplace_back(list[n].save);
+    written.emplace_back(steps[n].save);
   }
-  if (!report.empty()) {
-    if (auto error = writeTextFile(report, reportJson(outcome, hashInputs(inputs), versions()))) {
+  if (!a.report.empty()) {
+    if (auto error = writeTextFile(a.report, reportJson(outcome, hashInputs(inputs), versions()))) {
       removeQuietly(written);
       return fail(error->format());
     }
@@ -157,7 +201,13 @@ int runPreset(const std::string& preset, const std::string& report, bool quiet) 
   return 0;
 }
 
-int segment(const SegmentArguments& a) {
+int segment(SegmentArguments a) {
+  if (!a.caseDir.empty()) {
+    if (auto bad = applyCase(a)) return fail(*bad);
+  }
+  if (!a.haveLower || !a.haveUpper) {
+    return fail("segment needs --lower and --upper (or --case DIR, whose case.json has them)");
+  }
   const bool inMm = !a.seedsMm.empty();
   const auto& seedTexts = inMm ? a.seedsMm : a.seeds;
   if (seedTexts.size() != 3) {
@@ -177,7 +227,7 @@ int segment(const SegmentArguments& a) {
   }
   const std::string source = a.dicom.empty() ? a.volume : a.dicom;
   std::error_code ec;
-  if (!a.dicom.empty() && !std::filesystem::is_directory(a.dicom, ec)) {
+  if (!a.dicom.empty() && !fs::is_directory(a.dicom, ec)) {
     return fail(a.dicom + ": no such folder");
   }
   sg::Registry registry;
@@ -185,18 +235,23 @@ int segment(const SegmentArguments& a) {
   if (!a.mesh.empty()) {
     if (auto bad = checkWritable(a.mesh, DataType::SurfaceMesh, registry)) return fail(*bad);
   }
+  // The truth is read first: a bad path should not cost a whole segmentation.
+  sg::ref_ptr<LabelVolume> truth;
+  if (!a.truth.empty()) {
+    auto read = readTruthMask(a.truth, registry);
+    if (auto* error = std::get_if<sg::Diagnostic>(&read)) return fail(error->format());
+    truth = std::get<sg::ref_ptr<LabelVolume>>(read);
+  }
+  if (!a.keep.empty()) {
+    if (auto bad = prepareKeepFolder(a.keep)) return fail(*bad);
+  }
 
   LoadedChain chain;
-  sg::ref_ptr<sg::Object> initial;
-  if (!a.dicom.empty()) {
-    if (auto error = load(registry, "dicom", {{"folder", a.dicom}, {"series", a.series}}, chain)) {
-      return fail(error->format());
-    }
-  } else {
-    auto read = readImageVolume(a.volume);
-    if (auto* error = std::get_if<sg::Diagnostic>(&read)) return fail(error->format());
-    initial = std::get<sg::ref_ptr<ImageVolume>>(read);
-  }
+  const bool fromDicom = !a.dicom.empty();
+  const std::string sourceStage = fromDicom ? "dicom" : "volume";
+  ParameterValues sourceValues{{"folder", a.dicom}, {"series", a.series}};
+  if (!fromDicom) sourceValues = {{"file", a.volume}};
+  if (auto error = load(registry, sourceStage, sourceValues, chain)) return fail(error->format());
   ParameterValues levelset{{inMm ? "seeds_mm" : "seeds", seeds}};
   levelset["lower"] = shortest(a.lower);
   levelset["upper"] = shortest(a.upper);
@@ -207,26 +262,74 @@ int segment(const SegmentArguments& a) {
   }
 
   TerminalProgress progress(a.quiet);
-  RunOutcome outcome = runChain(chain.stages, chain.parameters, initial, progress);
+  RunOutcome outcome = runChain(chain.stages, chain.parameters, {}, progress);
   printWarnings(outcome, a.quiet);
+  std::vector<fs::path> written;
+  if (!a.keep.empty()) {
+    if (auto error = keepOutputs(outcome, a.keep, registry, written)) return fail(error->format());
+  }
   if (!outcome.ok()) return fail(outcome.error->format());
-  std::vector<std::filesystem::path> written;
-  if (auto error = save(outcome.outputs[maskIndex], a.out, registry)) return fail(error->format());
-  written.emplace_back(a.out);
+  const auto* mask = dynamic_cast<const LabelVolume*>(outcome.outputs[maskIndex].get());
+  std::optional<MaskComparison> compared;
+  if (truth && mask) {
+    auto result = compareMasks(*mask, *truth, a.truth);
+    if (auto* error = std::get_if<sg::Diagnostic>(&result)) return fail(error->format());
+    compared = std::get<MaskComparison>(result);
+  }
+  if (auto error = saveOutput(outcome.outputs[maskIndex], a.out, registry)) {
+    return fail(error->format());
+  }
+  std::vector<fs::path> outputs{a.out};
   if (!a.mesh.empty()) {
-    if (auto error = save(outcome.outputs.back(), a.mesh, registry)) {
-      removeQuietly(written);
+    if (auto error = saveOutput(outcome.outputs.back(), a.mesh, registry)) {
+      removeQuietly(outputs);
       return fail(error->format());
     }
-    written.emplace_back(a.mesh);
+    outputs.emplace_back(a.mesh);
   }
   if (!a.report.empty()) {
-    if (auto error =
-            writeTextFile(a.report, reportJson(outcome, hashInputs({source}), versions()))) {
-      removeQuietly(written);
+    const std::string text = segmentReport(outcome, hashInputs({source}), mask, compared);
+    if (auto error = writeTextFile(a.report, text)) {
+      removeQuietly(outputs);
       return fail(error->format());
     }
   }
+  if (compared) {
+    std::printf("Dice %.4f against %s; volume %.1f ml, truth %.1f ml\n", compared->dice,
+                a.truth.c_str(), compared->volumeMl, compared->truthVolumeMl);
+  }
+  return 0;
+}
+
+int makePhantom(const PhantomArguments& a) {
+  const fs::path out = a.out;
+  std::error_code ec;
+  const bool existed = fs::exists(out, ec);
+  if (existed && !fs::is_directory(out, ec)) {
+    return fail(a.out + ": exists and is not a folder");
+  }
+  if (existed && !fs::is_empty(out, ec)) {
+    return fail(a.out + ": exists and is not empty; give a new or an empty folder");
+  }
+  PhantomOptions options;
+  options.seed = a.seed;
+  const Phantom phantom = generatePhantom(options);
+  if (auto error = writePhantomCase(phantom, out)) {
+    // Nothing half-written stays: the folder was empty or absent before.
+    if (existed) {
+      for (const auto& entry : fs::directory_iterator(out, ec))
+        fs::remove_all(entry.path(), ec);
+    } else {
+      fs::remove_all(out, ec);
+    }
+    return fail(error->format());
+  }
+  const auto& g = phantom.image->geometry;
+  std::printf("Wrote %s: %d x %d x %d voxels of %g x %g x %g mm, window [%g, %g], seeds %s\n",
+              a.out.c_str(), g.dims.x, g.dims.y, g.dims.z, g.spacing.x, g.spacing.y, g.spacing.z,
+              phantom.lower, phantom.upper, formatIVec3List(phantom.seeds).c_str());
+  std::printf("Segment it with: hes-pipeline segment --case %s --out liver_mask.mha\n",
+              a.out.c_str());
   return 0;
 }
 

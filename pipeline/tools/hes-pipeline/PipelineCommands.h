@@ -1,21 +1,35 @@
 #pragma once
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
 namespace hes::pipeline {
 
-struct SegmentArguments {
-  std::string dicom, volume, series;
-  std::vector<std::string> seeds, seedsMm;
-  double lower = 0, upper = 0;
-  std::string out, mesh, report;
+struct RunArguments {
+  std::string preset, report, keep;
+  std::string input;  // replaces the first stage's "folder" or "file" when set
   bool quiet = false;
 };
 
-// Each returns the process exit code; messages go to stderr, listings to stdout.
+struct SegmentArguments {
+  std::string dicom, volume, caseDir, series;
+  std::vector<std::string> seeds, seedsMm;
+  double lower = 0, upper = 0;
+  bool haveLower = false, haveUpper = false;  // --case supplies what is not given
+  std::string out, mesh, report, keep, truth;
+  bool quiet = false;
+};
+
+struct PhantomArguments {
+  std::string out;
+  std::uint32_t seed = 1;
+};
+
+// Each returns the process exit code; messages go to stderr, listings and results to stdout.
 int listStages();
-int runPreset(const std::string& preset, const std::string& report, bool quiet);
-int segment(const SegmentArguments& arguments);
+int runPreset(const RunArguments& arguments);
+int segment(SegmentArguments arguments);
+int makePhantom(const PhantomArguments& arguments);
 
 }  // namespace hes::pipeline

@@ -132,4 +132,101 @@ TEST(ThresholdLevelSet, WarnsAboutOneSeedOutsideWindow) {
   EXPECT_EQ(mask.at(2, 2, 2), 0);
 }
 
+// An organ and a darker neighbour, both inside a generous window, touching across a wide face
+// that no opening cuts: only the organ's own statistics tell them apart.
+struct Touching {
+  sg::ref_ptr<ImageVolume> image;
+  sg::ref_ptr<LabelVolume> organ, neighbour;
+};
+
+Touching touchingPhantom(float neighbourLevel, const std::string& modality) {
+  VolumeGeometry g = grid({100, 70, 30}, {1.5, 1.5, 3.0});
+  Touching t{ImageVolume::create(g), LabelVolume::create(g), LabelVolume::create(g)};
+  t.image->modality = modality;
+  std::mt19937 rng(11);
+  std::normal_distribution<float> noise(0.0f, 6.0f);
+  for (int k = 0; k < g.dims.z; ++k)
+    for (int j = 0; j < g.dims.y; ++j)
+      for (int i = 0; i < g.dims.x; ++i) {
+        glm::dvec3 x = glm::dvec3(i, j, k) * g.spacing;
+        glm::dvec3 e = (x - glm::dvec3(55, 52, 45)) / glm::dvec3(38, 36, 33);
+        bool organ = glm::dot(e, e) <= 1.0;
+        // A slab against the organ's right side, as wide as the organ.
+        bool neighbour =
+            !organ && x.x > 75 && x.x < 135 && std::abs(x.y - 52) < 30 && std::abs(x.z - 45) < 28;
+        float v = organ ? 200.0f : neighbour ? neighbourLevel : 20.0f;
+        t.image->at(i, j, k) = v + noise(rng);
+        t.organ->at(i, j, k) = organ;
+        t.neighbour->at(i, j, k) = neighbour;
+      }
+  return t;
+}
+
+LevelSetParameters touchingParameters() {
+  LevelSetParameters p;
+  p.lower = 100;
+  p.upper = 300;
+  p.seeds = {{25, 35, 15}, {35, 30, 12}, {40, 40, 18}};
+  return p;
+}
+
+TEST(ThresholdLevelSet, RefinedWindowStopsAtADarkerNeighbourOnMr) {
+  Touching t = touchingPhantom(150.0f, "MR");
+  LevelSetReport report;
+  auto result = segmentThresholdLevelSet(*t.image, touchingParameters(), &report);
+  ASSERT_TRUE(std::holds_alternative<sg::ref_ptr<LabelVolume>>(result));
+  const auto& mask = *std::get<sg::ref_ptr<LabelVolume>>(result);
+  const double d = hes_test_levelset::dice(mask, *t.organ);
+  std::printf("refined: Dice %.4f, organ median %.1f spread %.1f, lower %.1f\n", d,
+              report.organMedian, report.organSpread, report.refinedLower);
+  EXPECT_NEAR(report.organMedian, 200.0, 5.0);
+  EXPECT_GT(report.refinedLower, 150.0);
+  EXPECT_LT(report.refinedLower, 200.0);
+  EXPECT_GE(d, 0.95);
+  std::size_t neighbour = 0;
+  for (auto v : t.neighbour->voxels)
+    neighbour += v;
+  // The evolution keeps the given window (it takes back the organ's own dark rim), so it enters
+  // the neighbour by the few millimetres it can move, no further.
+  EXPECT_LT(overlap(mask, *t.neighbour), neighbour / 10);
+
+  // Turned off, the front runs into the neighbour, as a plain threshold level set does.
+  LevelSetParameters off = touchingParameters();
+  off.refineWindow = WindowRefinement::Off;
+  LevelSetReport offReport;
+  auto plain = segmentThresholdLevelSet(*t.image, off, &offReport);
+  ASSERT_TRUE(std::holds_alternative<sg::ref_ptr<LabelVolume>>(plain));
+  EXPECT_GT(overlap(*std::get<sg::ref_ptr<LabelVolume>>(plain), *t.neighbour), neighbour / 2);
+  EXPECT_EQ(offReport.refinedLower, 0.0);
+}
+
+TEST(ThresholdLevelSet, CtWindowIsTakenAsGiven) {
+  Touching t = touchingPhantom(150.0f, "CT");
+  LevelSetReport report;
+  auto result = segmentThresholdLevelSet(*t.image, touchingParameters(), &report);
+  ASSERT_TRUE(std::holds_alternative<sg::ref_ptr<LabelVolume>>(result));
+  EXPECT_EQ(report.refinedLower, 0.0);
+  // Without a modality, values far below zero say Hounsfield units.
+  Touching u = touchingPhantom(150.0f, "");
+  u.image->at(0, 0, 0) = -1000.0f;
+  LevelSetReport unknown;
+  ASSERT_TRUE(std::holds_alternative<sg::ref_ptr<LabelVolume>>(
+      segmentThresholdLevelSet(*u.image, touchingParameters(), &unknown)));
+  EXPECT_EQ(unknown.refinedLower, 0.0);
+  u.image->at(0, 0, 0) = 20.0f;
+  ASSERT_TRUE(std::holds_alternative<sg::ref_ptr<LabelVolume>>(
+      segmentThresholdLevelSet(*u.image, touchingParameters(), &unknown)));
+  EXPECT_GT(unknown.refinedLower, 150.0);
+}
+
+// A noiseless organ has no spread; the floor keeps its rim.
+TEST(ThresholdLevelSet, RefinementKeepsANoiselessOrgan) {
+  Touching t = touchingPhantom(150.0f, "MR");
+  for (std::size_t q = 0; q < t.image->voxels.size(); ++q)
+    t.image->voxels[q] = t.organ->voxels[q] ? 200.0f : t.neighbour->voxels[q] ? 150.0f : 20.0f;
+  auto result = segmentThresholdLevelSet(*t.image, touchingParameters());
+  ASSERT_TRUE(std::holds_alternative<sg::ref_ptr<LabelVolume>>(result));
+  EXPECT_GE(hes_test_levelset::dice(*std::get<sg::ref_ptr<LabelVolume>>(result), *t.organ), 0.95);
+}
+
 }  // namespace

@@ -172,3 +172,65 @@ TEST_F(MetaImageBadInput, RandomDamageNeverCrashes) {
   }
   EXPECT_GT(errors, 1000);
 }
+
+TEST_F(MetaImageBadInput, DataFileThatIsTheHeaderItself) {
+  // Would read the header's own text as voxels; ITK writes LOCAL for one-file images.
+  const std::string h = replaced(header("4 4 4", "MET_UCHAR"), "LOCAL", "bad.mha");
+  EXPECT_CONTAINS(error(h + std::string(64, '\0')), "bad.mha:11:1: ElementDataFile names this");
+  EXPECT_CONTAINS(error(replaced(h, "= bad.mha", "= ./bad.mha")), "names this header file itself");
+}
+
+TEST_F(MetaImageBadInput, DataFileThatIsNoRegularFile) {
+  // /dev/zero has no size to check DimSize against and never ends; a FIFO blocks on open.
+  if (!std::filesystem::exists("/dev/zero")) GTEST_SKIP() << "no /dev/zero";
+  EXPECT_CONTAINS(error(replaced(good_, "LOCAL", "/dev/zero")),
+                  "the data file /dev/zero is not a regular file");
+  std::filesystem::create_directory(dir_ / "folder.raw");
+  writeBytes(dir_ / "f.mhd", replaced(good_, "LOCAL", "folder.raw"));
+  EXPECT_CONTAINS(errorOf(readImageVolume(dir_ / "f.mhd")), "folder.raw: is a folder");
+}
+
+TEST_F(MetaImageBadInput, FromMemoryReadsLikeTheFile) {
+  // The in-memory entry (the fuzzer's) gives the same volume and the same errors as the file.
+  writeBytes(dir_ / "v.raw", data_);
+  const std::string mhd = replaced(good_, "LOCAL", "v.raw");
+  auto fromMemory = valueOr(readImageVolumeFromMemory(mhd, dir_ / "v.mhd"));
+  ASSERT_TRUE(fromMemory);
+  EXPECT_EQ(fromMemory->geometry.dims, glm::ivec3(4, 3, 2));
+  EXPECT_EQ(fromMemory->voxels, std::vector<float>(24, 1.0f));
+  auto mask = valueOr(readLabelVolumeFromMemory(good_ + data_, dir_ / "m.mha"));
+  ASSERT_TRUE(mask);
+  EXPECT_EQ(mask->voxels, std::vector<std::uint8_t>(24, 1));
+  const std::string cut = good_ + data_.substr(0, 20);
+  writeBytes(dir_ / "cut.mha", cut);
+  EXPECT_EQ(errorOf(readImageVolumeFromMemory(cut, dir_ / "cut.mha")),
+            errorOf(readImageVolume(dir_ / "cut.mha")));
+  EXPECT_CONTAINS(errorOf(readLabelVolumeFromMemory(mhd, dir_ / "elsewhere" / "v.mhd")),
+                  "v.mhd:11:1: the data file");
+}
+
+TEST_F(MetaImageBadInput, HostileSizesInTheHeader) {
+  const std::string z = replaced(good_, "CompressedData = False", "CompressedData = True");
+  const auto withSize = [&](const std::string& line) {
+    return replaced(z, "ElementType", line + "\nElementType") + "x\x9c";
+  };
+  EXPECT_CONTAINS(error(withSize("CompressedDataSize = 99999999999")),
+                  "truncated data: CompressedDataSize is 99999999999 bytes");
+  EXPECT_CONTAINS(error(withSize("CompressedDataSize = -1")), "is not a byte count");
+  EXPECT_CONTAINS(error(withSize("CompressedDataSize = 99999999999999999999999")),
+                  "is not a byte count");
+  // Far more voxels than a few compressed bytes can give: refused before allocating them.
+  EXPECT_CONTAINS(error(replaced(withSize("CompressedDataSize = 2"), "4 3 2", "1000 1000 1000")),
+                  "compressed bytes can hold");
+  writeBytes(dir_ / "v.raw", data_);
+  const std::string mhd = replaced(good_, "LOCAL", "v.raw");
+  EXPECT_CONTAINS(error(replaced(mhd, "ElementType", "HeaderSize = -2\nElementType")),
+                  "HeaderSize '-2' is not a byte count");
+  // An error in the data file names that file.
+  writeBytes(dir_ / "h.mhd", replaced(mhd, "ElementType", "HeaderSize = 9000000000\nElementType"));
+  EXPECT_CONTAINS(errorOf(readImageVolume(dir_ / "h.mhd")), "v.raw: byte 24: truncated data");
+  EXPECT_CONTAINS(
+      error(replaced(good_, "DimSize", "ElementNumberOfChannels = 4294967297\nDimSize")),
+      "ElementNumberOfChannels 4294967297 is not supported");
+  EXPECT_CONTAINS(error(replaced(good_, "4 3 2", "4 3 99999999999")), "is not a valid size");
+}

@@ -131,6 +131,29 @@ TEST(MetaImageWrite, HeaderIsWhatItkWrites) {
   EXPECT_EQ(m.size(), m.find("LOCAL\n") + 6 + 8);
 }
 
+// The modality travels as ITK's Modality key, so a CT volume stays CT through a .mha.
+TEST(MetaImageWrite, ModalityRoundTrip) {
+  hes_test::TempDir dir;
+  for (const char* modality : {"CT", "MR"}) {
+    auto v = ImageVolume::create(obliqueGrid());
+    v->modality = modality;
+    const auto path = dir / (std::string(modality) + ".mha");
+    ASSERT_FALSE(writeMetaImage(*v, path));
+    EXPECT_EQ(lineOf(hes_test::readText(path), "Modality"), std::string("MET_MOD_") + modality);
+    auto back = readImageVolume(path);
+    ASSERT_TRUE(std::holds_alternative<sg::ref_ptr<ImageVolume>>(back));
+    EXPECT_EQ(std::get<sg::ref_ptr<ImageVolume>>(back)->modality, modality);
+  }
+  // Unknown modalities are neither written nor invented on reading.
+  auto v = ImageVolume::create(obliqueGrid());
+  v->modality = "XA";
+  ASSERT_FALSE(writeMetaImage(*v, dir / "x.mha"));
+  EXPECT_EQ(hes_test::readText(dir / "x.mha").find("Modality"), std::string::npos);
+  auto back = readImageVolume(dir / "x.mha");
+  ASSERT_TRUE(std::holds_alternative<sg::ref_ptr<ImageVolume>>(back));
+  EXPECT_EQ(std::get<sg::ref_ptr<ImageVolume>>(back)->modality, "");
+}
+
 TEST(MetaImageWrite, FailedWriteLeavesNothing) {
   hes_test::TempDir dir;
   auto v = ImageVolume::create(obliqueGrid());

@@ -109,7 +109,7 @@ TEST(PhantomShape, SeedsInsideTheLiverAndTheWindowWellApart) {
 }
 
 // Voxels outside the liver with intensities inside the window: partial volume at the boundary,
-// and organs of similar intensity beyond it (at least 3 voxels off the liver, within 12).
+// and organs of similar intensity beyond it (past the fat plane, 2 to 12 voxels off the liver).
 TEST(PhantomShape, NeighboursInsideTheWindowTouchTheLiver) {
   const Phantom& p = defaultPhantom();
   const auto& g = p.image->geometry;
@@ -132,7 +132,7 @@ TEST(PhantomShape, NeighboursInsideTheWindowTouchTheLiver) {
           for (int di = -12; di <= 12; ++di)
             if (inLiver(p, {i + di, j + dj, k}))
               nearest = std::min(nearest, std::max(std::abs(di), std::abs(dj)));
-        nearby += nearest >= 3 && nearest <= 12 ? 1 : 0;
+        nearby += nearest >= 2 && nearest <= 12 ? 1 : 0;
       }
   EXPECT_GT(touching, 1000u);
   EXPECT_GT(nearby, 3000u);

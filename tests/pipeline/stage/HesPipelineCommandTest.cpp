@@ -95,12 +95,17 @@ TEST(HesPipelineCommand, SegmentsASyntheticVolumeAndReports) {
   const auto report = readJson(dir / "r.json");
   EXPECT_GT(report["total_ms"].get<double>(), 0.0);
   ASSERT_TRUE(report["stages"].is_array());
-  ASSERT_EQ(report["stages"].size(), 2u);
-  EXPECT_EQ(report["stages"][0]["name"], "levelset");
-  EXPECT_EQ(report["stages"][1]["name"], "surface");
-  EXPECT_GE(report["stages"][0]["ms"].get<double>(), 0.0);
-  EXPECT_EQ(report["stages"][0]["counts"]["voxels"].get<double>(), double(insideCount(m)));
-  EXPECT_EQ(report["stages"][0]["parameters"]["seeds"], "24,20,10;20,20,10;28,20,10");
+  // --volume reads through the volume stage, as --dicom through the dicom stage.
+  ASSERT_EQ(report["stages"].size(), 3u);
+  EXPECT_EQ(report["stages"][0]["name"], "volume");
+  EXPECT_EQ(report["stages"][0]["parameters"]["file"], volume.string());
+  EXPECT_EQ(report["stages"][1]["name"], "levelset");
+  EXPECT_EQ(report["stages"][2]["name"], "surface");
+  EXPECT_GE(report["stages"][1]["ms"].get<double>(), 0.0);
+  EXPECT_EQ(report["stages"][1]["counts"]["voxels"].get<double>(), double(insideCount(m)));
+  EXPECT_EQ(report["stages"][1]["parameters"]["seeds"], "24,20,10;20,20,10;28,20,10");
+  EXPECT_NEAR(report["volume_ml"].get<double>(), double(insideCount(m)) * 2.0 / 1000.0, 1e-9);
+  EXPECT_FALSE(report.contains("dice"));  // no --truth
   EXPECT_EQ(report["input_hash"].get<std::string>().size(), 16u);
   EXPECT_TRUE(report["versions"].contains("hes"));
   EXPECT_GT(fs::file_size(dir / "e.stl"), 84u + 50u * 100u);

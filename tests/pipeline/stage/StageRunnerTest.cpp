@@ -32,8 +32,8 @@ TEST(StageRegistry, ListsTheBuiltStagesWithTypes) {
   std::vector<std::string> names;
   for (const auto& s : stages)
     names.push_back(s->name());
-  EXPECT_EQ(names, (std::vector<std::string>{"dicom", "levelset", "surface"}));
-  ASSERT_EQ(stages.size(), 3u);
+  EXPECT_EQ(names, (std::vector<std::string>{"dicom", "levelset", "surface", "volume"}));
+  ASSERT_EQ(stages.size(), 4u);
   EXPECT_TRUE(stages[0]->inputs().empty());
   EXPECT_EQ(stages[1]->inputs(), std::vector<hp::DataType>{hp::DataType::ImageVolume});
   EXPECT_EQ(stages[1]->output(), hp::DataType::LabelVolume);

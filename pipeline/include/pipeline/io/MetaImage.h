@@ -2,6 +2,7 @@
 
 #include <filesystem>
 #include <optional>
+#include <string_view>
 #include <variant>
 
 #include "pipeline/io/MetaImageHeader.h"
@@ -23,6 +24,14 @@ std::variant<sg::ref_ptr<ImageVolume>, sg::Diagnostic> readImageVolume(
 // a mask by mistake.
 std::variant<sg::ref_ptr<LabelVolume>, sg::Diagnostic> readLabelVolume(
     const std::filesystem::path& path);
+
+// The same reads from the bytes of a .mha or .mhd already in memory (a fuzzer's input, a
+// download): `path` is the name errors give, and a relative ElementDataFile is looked up beside
+// it, as if the bytes had been read from `path`.
+std::variant<sg::ref_ptr<ImageVolume>, sg::Diagnostic> readImageVolumeFromMemory(
+    std::string_view bytes, const std::filesystem::path& path);
+std::variant<sg::ref_ptr<LabelVolume>, sg::Diagnostic> readLabelVolumeFromMemory(
+    std::string_view bytes, const std::filesystem::path& path);
 
 // Writes MET_FLOAT (image) or MET_UCHAR (mask), uncompressed; ".mha" gives one file, ".mhd" a
 // header and NAME.raw beside it. Everything is written to temporary siblings and renamed at the

@@ -35,6 +35,8 @@ struct MetaImageHeader {
   std::uint32_t dataFileLine = 0;
   // Offset of the first data byte after the header text (meaningful for LOCAL).
   std::size_t dataOffset = 0;
+  // "CT", "MR", "NM" or "US" from Modality = MET_MOD_..; empty when absent or unknown.
+  std::string modality;
 
   bool local() const { return dataFile == "LOCAL"; }
 };

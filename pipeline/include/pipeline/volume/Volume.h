@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "pipeline/volume/VolumeGeometry.h"
@@ -22,6 +23,9 @@ class Volume : public sg::Inherit<sg::Object, Volume<T>> {
 
   VolumeGeometry geometry;
   std::vector<T> voxels;
+  // DICOM's Modality ("CT", "MR", ...), empty when unknown: CT values are calibrated Hounsfield
+  // units, MR signal is not, and stages may treat their thresholds differently.
+  std::string modality;
 
   T& at(int i, int j, int k) { return voxels[geometry.index(i, j, k)]; }
   const T& at(int i, int j, int k) const { return voxels[geometry.index(i, j, k)]; }
