@@ -43,7 +43,7 @@ void transformLine(const float* f, float* out, int n, float h2, int* v, float* z
 
 // Runs transformLine along `axis` over every line of the volume. Along j and k, lines are
 // gathered in groups of consecutive i so that each cache line fetched serves 16 lines.
-void passAlong(std::vector<float>& d, glm::ivec3 dims, int axis, float h, int threads) {
+void passAlong(VoxelBuffer<float>& d, glm::ivec3 dims, int axis, float h, int threads) {
   const int n = dims[axis];
   const std::size_t stride[3] = {1, std::size_t(dims.x), std::size_t(dims.x) * std::size_t(dims.y)};
   constexpr int kGroup = 16;
@@ -53,7 +53,7 @@ void passAlong(std::vector<float>& d, glm::ivec3 dims, int axis, float h, int th
       axis == 0 ? std::size_t(dims.y) : (std::size_t(dims.x) + group - 1) / group;
   const std::size_t rows = axis == 0 ? std::size_t(dims.z) : std::size_t(dims[other]);
   parallelFor(groupsPerRow * rows, threads, [&](std::size_t begin, std::size_t end) {
-    std::vector<float> f(std::size_t(n) * group), out(static_cast<std::size_t>(n)),
+    VoxelBuffer<float> f(std::size_t(n) * group), out(static_cast<std::size_t>(n)),
         z(std::size_t(n) + 1);
     std::vector<int> v(static_cast<std::size_t>(n));
     for (std::size_t g = begin; g < end; ++g) {
@@ -87,9 +87,9 @@ void passAlong(std::vector<float>& d, glm::ivec3 dims, int axis, float h, int th
 
 }  // namespace
 
-std::vector<float> squaredDistanceTo(const std::vector<std::uint8_t>& mask, glm::ivec3 dims,
+VoxelBuffer<float> squaredDistanceTo(const VoxelBuffer<std::uint8_t>& mask, glm::ivec3 dims,
                                      glm::dvec3 spacing, std::uint8_t value, int threads) {
-  std::vector<float> d(mask.size());
+  VoxelBuffer<float> d(mask.size());
   for (std::size_t i = 0; i < mask.size(); ++i)
     d[i] = mask[i] == value ? 0.0f : kInf;
   for (int axis = 0; axis < 3; ++axis)

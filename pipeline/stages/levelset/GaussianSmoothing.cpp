@@ -7,16 +7,16 @@
 
 namespace hes::pipeline::levelset {
 
-std::vector<float> gaussianSmooth(const std::vector<float>& voxels, glm::ivec3 dims,
+VoxelBuffer<float> gaussianSmooth(const VoxelBuffer<float>& voxels, glm::ivec3 dims,
                                   glm::dvec3 spacing, double sigmaMm, int threads) {
-  std::vector<float> a = voxels, b(voxels.size());
+  VoxelBuffer<float> a = voxels, b(voxels.size());
   if (sigmaMm <= 0.0) return a;
   std::size_t stride[3] = {1, std::size_t(dims.x), std::size_t(dims.x) * std::size_t(dims.y)};
   for (int axis = 0; axis < 3; ++axis) {
     double sigma = sigmaMm / spacing[axis];
     if (sigma < 1.0 / 3.0 || dims[axis] < 2) continue;
     int radius = int(std::ceil(3.0 * sigma));
-    std::vector<float> kernel(std::size_t(2 * radius + 1));
+    VoxelBuffer<float> kernel(std::size_t(2 * radius + 1));
     double sum = 0.0;
     for (int t = -radius; t <= radius; ++t)
       sum += std::exp(-0.5 * t * t / (sigma * sigma));

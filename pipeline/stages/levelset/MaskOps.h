@@ -1,5 +1,7 @@
 #pragma once
 
+#include "pipeline/volume/LargePageAllocator.h"
+
 #include <cstdint>
 #include <glm/glm.hpp>
 #include <vector>
@@ -8,16 +10,16 @@ namespace hes::pipeline::levelset {
 
 // Keeps the 6-connected components of (mask != 0) that hold one of the seeds; clears the rest.
 // Returns the number of voxels kept.
-std::size_t keepComponentsWithSeeds(std::vector<std::uint8_t>& mask, glm::ivec3 dims,
+std::size_t keepComponentsWithSeeds(VoxelBuffer<std::uint8_t>& mask, glm::ivec3 dims,
                                     const std::vector<glm::ivec3>& seeds);
 
 // Sets every background voxel not 6-connected to the volume's border.
-void fillHoles3d(std::vector<std::uint8_t>& mask, glm::ivec3 dims);
+void fillHoles3d(VoxelBuffer<std::uint8_t>& mask, glm::ivec3 dims);
 
 // Sets the background components (6-connected) of at most maxVoxels that do not reach the border.
-void fillSmallHoles(std::vector<std::uint8_t>& mask, glm::ivec3 dims, std::size_t maxVoxels);
+void fillSmallHoles(VoxelBuffer<std::uint8_t>& mask, glm::ivec3 dims, std::size_t maxVoxels);
 // Same as fillHoles3d in each slice k (4-connected to the slice border): vessels that reach the
 // liver's surface through other slices are no 3D holes but are holes in most axial slices.
-void fillHolesPerSlice(std::vector<std::uint8_t>& mask, glm::ivec3 dims);
+void fillHolesPerSlice(VoxelBuffer<std::uint8_t>& mask, glm::ivec3 dims);
 
 }  // namespace hes::pipeline::levelset

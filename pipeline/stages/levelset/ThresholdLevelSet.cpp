@@ -16,7 +16,7 @@ namespace hes::pipeline {
 namespace {
 
 using levelset::parallelFor;
-using Mask = std::vector<std::uint8_t>;
+using Mask = VoxelBuffer<std::uint8_t>;
 
 std::string seedText(glm::ivec3 s) {
   std::ostringstream out;
@@ -35,8 +35,8 @@ struct Region {
 };
 
 template <class T>
-std::vector<T> crop(const std::vector<T>& full, const VolumeGeometry& g, const Region& r) {
-  std::vector<T> out(r.count());
+VoxelBuffer<T> crop(const VoxelBuffer<T>& full, const VolumeGeometry& g, const Region& r) {
+  VoxelBuffer<T> out(r.count());
   for (int k = 0; k < r.dims.z; ++k)
     for (int j = 0; j < r.dims.y; ++j) {
       const T* src = &full[g.index(r.begin.x, r.begin.y + j, r.begin.z + k)];
@@ -47,13 +47,13 @@ std::vector<T> crop(const std::vector<T>& full, const VolumeGeometry& g, const R
 
 // Signed distance in mm, negative inside: voxel centres on either side of the boundary sit at
 // plus and minus half a (smallest) voxel, so the zero level lies between them.
-std::vector<float> signedDistance(const Mask& inside, glm::ivec3 dims, glm::dvec3 spacing,
+VoxelBuffer<float> signedDistance(const Mask& inside, glm::ivec3 dims, glm::dvec3 spacing,
                                   int threads) {
-  std::vector<float> toOutside = levelset::squaredDistanceTo(inside, dims, spacing, 0, threads);
-  std::vector<float> toInside = levelset::squaredDistanceTo(inside, dims, spacing, 1, threads);
+  VoxelBuffer<float> toOutside = levelset::squaredDistanceTo(inside, dims, spacing, 0, threads);
+  VoxelBuffer<float> toInside = levelset::squaredDistanceTo(inside, dims, spacing, 1, threads);
   float half = float(0.5 * std::min({spacing.x, spacing.y, spacing.z}));
   constexpr float kFar = 1e4f;
-  std::vector<float> phi(inside.size());
+  VoxelBuffer<float> phi(inside.size());
   parallelFor(phi.size(), threads, [&](std::size_t b, std::size_t e) {
     for (std::size_t p = b; p < e; ++p) {
       float d = inside[p] ? std::sqrt(toOutside[p]) : std::sqrt(toInside[p]);
@@ -67,7 +67,7 @@ std::vector<float> signedDistance(const Mask& inside, glm::ivec3 dims, glm::dvec
 // The level set evolution on a region: phi_t = -a g |grad phi|_upwind + b kappa |grad phi|.
 class NarrowBandEvolution {
  public:
-  NarrowBandEvolution(std::vector<float> speed, glm::ivec3 dims, glm::dvec3 spacing,
+  NarrowBandEvolution(VoxelBuffer<float> speed, glm::ivec3 dims, glm::dvec3 spacing,
                       const LevelSetParameters& p)
       : speed_(std::move(speed)), dims_(dims), h_(spacing), p_(p) {
     bandWidth_ = bandWidth(h_);
@@ -193,12 +193,12 @@ class NarrowBandEvolution {
     return nearFront ? std::sqrt(sumSq / double(nearFront.load())) : 0.0;
   }
 
-  std::vector<float> speed_;
+  VoxelBuffer<float> speed_;
   glm::ivec3 dims_;
   glm::dvec3 h_;
   const LevelSetParameters& p_;
   double bandWidth_ = 0.0, dt_ = 0.0;
-  std::vector<float> phi_, update_;
+  VoxelBuffer<float> phi_, update_;
   std::vector<std::uint32_t> band_;
 };
 
@@ -211,8 +211,8 @@ struct Statistics {
 
 // Median and 1.4826 x the median absolute deviation (the standard deviation, for a normal
 // distribution) of the image over a mask; robust to the few neighbour voxels a core may hold.
-std::optional<Statistics> robustStatistics(const std::vector<float>& image, const Mask& mask) {
-  std::vector<float> values;
+std::optional<Statistics> robustStatistics(const VoxelBuffer<float>& image, const Mask& mask) {
+  VoxelBuffer<float> values;
   for (std::size_t q = 0; q < mask.size(); ++q)
     if (mask[q]) values.push_back(image[q]);
   if (values.size() < 64) return std::nullopt;
@@ -250,6 +250,8 @@ std::optional<sg::Diagnostic> validate(const ImageVolume& image, const LevelSetP
   const char* file = "levelset";
   if (image.voxels.size() != image.geometry.voxelCount() || image.voxels.empty())
     return sg::Diagnostic::inFile(file, "the image is empty or its voxels do not match its dims");
+  if (image.voxels.size() >= (std::size_t(1) << 32))
+    return sg::Diagnostic::inFile(file, "the image has 2^32 voxels or more; crop it first");
   if (!(p.lower < p.upper))
     return sg::Diagnostic::inFile(file, "lower threshold must be below upper threshold");
   if (p.seeds.empty()) return sg::Diagnostic::inFile(file, "no seed given");
@@ -279,7 +281,7 @@ std::variant<sg::ref_ptr<LabelVolume>, sg::Diagnostic> segmentThresholdLevelSet(
   const int threads = std::max(1, p.threads);
   auto clock = std::chrono::steady_clock::now();
 
-  std::vector<float> smooth =
+  VoxelBuffer<float> smooth =
       levelset::gaussianSmooth(image.voxels, dims, h, p.smoothingSigmaMm, threads);
   report.smoothingMs = msSince(clock);
   std::size_t seedsInWindow = 0;
@@ -328,8 +330,8 @@ std::variant<sg::ref_ptr<LabelVolume>, sg::Diagnostic> segmentThresholdLevelSet(
 
   Mask region = crop(grown, geo, roi);
   grown = Mask();
-  std::vector<float> roiSmooth = crop(smooth, geo, roi);
-  smooth = std::vector<float>();
+  VoxelBuffer<float> roiSmooth = crop(smooth, geo, roi);
+  smooth = VoxelBuffer<float>();
   std::vector<glm::ivec3> roiSeeds;
   for (const auto& s : p.seeds)
     roiSeeds.push_back(s - roi.begin);
@@ -340,7 +342,7 @@ std::variant<sg::ref_ptr<LabelVolume>, sg::Diagnostic> segmentThresholdLevelSet(
   const auto open = [&](Mask& mask) {
     if (p.openingRadiusMm <= 0) return mask;
     float r2 = float(p.openingRadiusMm * p.openingRadiusMm);
-    std::vector<float> toOutside = levelset::squaredDistanceTo(mask, roi.dims, h, 0, threads);
+    VoxelBuffer<float> toOutside = levelset::squaredDistanceTo(mask, roi.dims, h, 0, threads);
     Mask core(mask.size());
     for (std::size_t q = 0; q < core.size(); ++q)
       core[q] = toOutside[q] > r2 ? 1 : 0;
@@ -363,7 +365,7 @@ std::variant<sg::ref_ptr<LabelVolume>, sg::Diagnostic> segmentThresholdLevelSet(
       if (best > 0) coreSeeds.push_back(at);
     }
     levelset::keepComponentsWithSeeds(core, roi.dims, coreSeeds);
-    std::vector<float> toCore = levelset::squaredDistanceTo(core, roi.dims, h, 1, threads);
+    VoxelBuffer<float> toCore = levelset::squaredDistanceTo(core, roi.dims, h, 1, threads);
     for (std::size_t q = 0; q < mask.size(); ++q)
       mask[q] = mask[q] && toCore[q] <= r2 * 1.0001f ? 1 : 0;
     return core;
@@ -444,13 +446,13 @@ std::variant<sg::ref_ptr<LabelVolume>, sg::Diagnostic> segmentThresholdLevelSet(
     roi.begin += box.begin;
     roi.dims = box.dims;
   }
-  std::vector<float> speed(region.size());
+  VoxelBuffer<float> speed(region.size());
   float ramp = float(std::max(1e-6, p.rampFraction * (p.upper - p.lower)));
   for (std::size_t q = 0; q < speed.size(); ++q) {
     float v = roiSmooth[q];
     speed[q] = std::clamp(std::min(v - float(p.lower), float(p.upper) - v) / ramp, -1.0f, 1.0f);
   }
-  roiSmooth = std::vector<float>();
+  roiSmooth = VoxelBuffer<float>();
   report.initialFrontMs = msSince(clock);
   NarrowBandEvolution evolution(std::move(speed), roi.dims, h, p);
   evolution.run(region, report);

@@ -120,7 +120,7 @@ TEST_F(MetaImageBadInput, FloatImageIsNoMask) {
   writeBytes(dir_ / "f.mha", header("2 1 1", "MET_FLOAT") + bytesOf<float>({0.f, 2.f}));
   auto mask = valueOr(readLabelVolume(dir_ / "f.mha"));
   ASSERT_TRUE(mask);
-  EXPECT_EQ(mask->voxels, (std::vector<std::uint8_t>{0, 1}));
+  EXPECT_EQ(asVector(mask->voxels), (std::vector<std::uint8_t>{0, 1}));
   const std::string h = header("2 1 1", "MET_FLOAT");
   for (float bad : {0.5f, -1.f, std::numeric_limits<float>::quiet_NaN()}) {
     writeBytes(dir_ / "f.mha", h + bytesOf<float>({0.f, bad}));
@@ -197,10 +197,10 @@ TEST_F(MetaImageBadInput, FromMemoryReadsLikeTheFile) {
   auto fromMemory = valueOr(readImageVolumeFromMemory(mhd, dir_ / "v.mhd"));
   ASSERT_TRUE(fromMemory);
   EXPECT_EQ(fromMemory->geometry.dims, glm::ivec3(4, 3, 2));
-  EXPECT_EQ(fromMemory->voxels, std::vector<float>(24, 1.0f));
+  EXPECT_EQ(asVector(fromMemory->voxels), std::vector<float>(24, 1.0f));
   auto mask = valueOr(readLabelVolumeFromMemory(good_ + data_, dir_ / "m.mha"));
   ASSERT_TRUE(mask);
-  EXPECT_EQ(mask->voxels, std::vector<std::uint8_t>(24, 1));
+  EXPECT_EQ(asVector(mask->voxels), std::vector<std::uint8_t>(24, 1));
   const std::string cut = good_ + data_.substr(0, 20);
   writeBytes(dir_ / "cut.mha", cut);
   EXPECT_EQ(errorOf(readImageVolumeFromMemory(cut, dir_ / "cut.mha")),

@@ -12,6 +12,12 @@
 
 namespace metaimage_test {
 
+// Voxel buffers use their own allocator; compare their contents as plain vectors.
+template <class T, class A>
+std::vector<T> asVector(const std::vector<T, A>& v) {
+  return std::vector<T>(v.begin(), v.end());
+}
+
 inline void writeBytes(const std::filesystem::path& file, const std::string& bytes) {
   std::ofstream out(file, std::ios::binary);
   out.write(bytes.data(), std::streamsize(bytes.size()));

@@ -59,7 +59,7 @@ void roundTrip(const std::string& fileName, Read read) {
   EXPECT_EQ(back->geometry.spacing, v->geometry.spacing);
   EXPECT_EQ(back->geometry.origin, v->geometry.origin);
   EXPECT_EQ(back->geometry.direction, v->geometry.direction);
-  EXPECT_EQ(back->voxels, v->voxels);
+  EXPECT_EQ(asVector(back->voxels), asVector(v->voxels));
   // Nothing but the result (and its .raw) is left in the folder.
   std::size_t files = 0;
   for ([[maybe_unused]] auto& e : std::filesystem::directory_iterator(dir.path()))
@@ -190,7 +190,7 @@ TEST(MetaImageRead, BigEndianData) {
   writeBytes(dir / "f.raw", bytesOf(floats, true));
   image = valueOr(readImageVolume(dir / "f.mhd"));
   ASSERT_TRUE(image);
-  EXPECT_EQ(image->voxels, floats);
+  EXPECT_EQ(asVector(image->voxels), floats);
 }
 
 TEST(MetaImageRead, EveryElementTypeAndMaskConversion) {
@@ -199,7 +199,7 @@ TEST(MetaImageRead, EveryElementTypeAndMaskConversion) {
     writeBytes(dir / "t.mha", header("3 1 1", type) + data);
     auto image = valueOr(readImageVolume(dir / "t.mha"));
     ASSERT_TRUE(image) << type;
-    EXPECT_EQ(image->voxels, values) << type;
+    EXPECT_EQ(asVector(image->voxels), values) << type;
     auto mask = valueOr(readLabelVolume(dir / "t.mha"));
     ASSERT_TRUE(mask) << type;
     for (std::size_t i = 0; i < 3; ++i)
@@ -241,12 +241,12 @@ TEST(MetaImageRead, HeaderSizeAndCrlf) {
   writeBytes(dir / "d.raw", std::string("xyz\7\0", 5));
   auto mask = valueOr(readLabelVolume(dir / "d.mhd"));
   ASSERT_TRUE(mask);
-  EXPECT_EQ(mask->voxels, (std::vector<std::uint8_t>{1, 0}));
+  EXPECT_EQ(asVector(mask->voxels), (std::vector<std::uint8_t>{1, 0}));
   // HeaderSize -1: the data is the file's tail.
   writeBytes(dir / "e.mhd", header("2 1 1", "MET_UCHAR", "HeaderSize = -1\n", "d.raw"));
   auto image = valueOr(readImageVolume(dir / "e.mhd"));
   ASSERT_TRUE(image);
-  EXPECT_EQ(image->voxels, (std::vector<float>{7, 0}));
+  EXPECT_EQ(asVector(image->voxels), (std::vector<float>{7, 0}));
 }
 
 #ifdef HES_HAVE_ZLIB

@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "pipeline/volume/LargePageAllocator.h"
 #include "pipeline/volume/VolumeGeometry.h"
 #include "sg/core/Inherit.h"
 #include "sg/core/Object.h"
@@ -22,7 +23,7 @@ class Volume : public sg::Inherit<sg::Object, Volume<T>> {
       : geometry(g), voxels(g.voxelCount(), fill) {}
 
   VolumeGeometry geometry;
-  std::vector<T> voxels;
+  VoxelBuffer<T> voxels;
   // DICOM's Modality ("CT", "MR", ...), empty when unknown: CT values are calibrated Hounsfield
   // units, MR signal is not, and stages may treat their thresholds differently.
   std::string modality;
