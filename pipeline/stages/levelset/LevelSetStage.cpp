@@ -117,6 +117,7 @@ class LevelSetStage : public Stage {
         return result;
       }
       progress.progress(0.0);
+      p.progress = [&progress](double f) { progress.progress(f); };
       LevelSetReport report;
       auto segmented = segmentThresholdLevelSet(*image, p, &report);
       for (const auto& warning : report.warnings) {

@@ -103,6 +103,7 @@ class NarrowBandEvolution {
       for (int sub = 0; sub < p_.reinitInterval && it < p_.maxIterations; ++sub, ++it) {
         rms = step(threads);
         report.iterations = it + 1;
+        if (p_.progress) p_.progress(0.4 + 0.5 * double(it + 1) / double(p_.maxIterations));
         report.lastRmsChange = rms;
         if (rms < p_.maxRmsChange) break;
       }
@@ -284,6 +285,7 @@ std::variant<sg::ref_ptr<LabelVolume>, sg::Diagnostic> segmentThresholdLevelSet(
   VoxelBuffer<float> smooth =
       levelset::gaussianSmooth(image.voxels, dims, h, p.smoothingSigmaMm, threads);
   report.smoothingMs = msSince(clock);
+  if (p.progress) p.progress(0.15);
   std::size_t seedsInWindow = 0;
   for (const auto& s : p.seeds) {
     float v = smooth[geo.index(s.x, s.y, s.z)];
@@ -454,10 +456,12 @@ std::variant<sg::ref_ptr<LabelVolume>, sg::Diagnostic> segmentThresholdLevelSet(
   }
   roiSmooth = VoxelBuffer<float>();
   report.initialFrontMs = msSince(clock);
+  if (p.progress) p.progress(0.4);
   NarrowBandEvolution evolution(std::move(speed), roi.dims, h, p);
   evolution.run(region, report);
 
   report.evolutionMs = msSince(clock);
+  if (p.progress) p.progress(0.9);
   levelset::keepComponentsWithSeeds(region, roi.dims, sphereVoxels);
   if (p.fillHoles) {
     levelset::fillHoles3d(region, roi.dims);

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <functional>
 #include <glm/glm.hpp>
 #include <string>
 #include <variant>
@@ -41,6 +42,8 @@ struct LevelSetParameters {
   int reinitInterval = 20;      // iterations between signed-distance re-initialisations
   bool fillHoles = true;        // 3D holes, then holes in each axial slice
   int threads = 2;
+  // Called with the fraction done (0..1) after each phase and iteration; may be empty.
+  std::function<void(double)> progress;
 };
 
 // What the segmentation did, for a stage's counts and log.

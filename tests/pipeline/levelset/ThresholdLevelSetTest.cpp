@@ -230,3 +230,23 @@ TEST(ThresholdLevelSet, RefinementKeepsANoiselessOrgan) {
 }
 
 }  // namespace
+
+namespace {
+using namespace hes::pipeline;
+
+TEST(ThresholdLevelSet, ReportsProgressInOrder) {
+  Touching t = touchingPhantom(150.0f, "MR");
+  LevelSetParameters p = touchingParameters();
+  std::vector<double> seen;
+  p.progress = [&seen](double f) { seen.push_back(f); };
+  LevelSetReport report;
+  ASSERT_TRUE(std::holds_alternative<sg::ref_ptr<LabelVolume>>(
+      segmentThresholdLevelSet(*t.image, p, &report)));
+  // Smoothing, the initial front, each iteration, the evolution's end.
+  ASSERT_EQ(seen.size(), std::size_t(report.iterations) + 3);
+  EXPECT_TRUE(std::is_sorted(seen.begin(), seen.end()));
+  EXPECT_GT(seen.front(), 0.0);
+  EXPECT_LE(seen.back(), 1.0);
+}
+
+}  // namespace
