@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Whole-process conversion times, HES's hes-conv against OpenSceneGraph's osgconv, on the real
-# liver surface, then the smoothing micro benchmark (sg_bench). Prints figures; asserts nothing
+# liver surface; the segmentation pipeline's Dice, stage times and memory on the real cases; then
+# the smoothing micro benchmark (sg_bench). Prints figures; asserts nothing
 # about speed, but fails when a conversion fails.
 #
 #   scripts/run-benchmark.sh BUILD_DIR        (HES_BENCH_RUNS=N runs per figure, default 5)
@@ -113,6 +114,40 @@ echo "hes-conv --formats, which loads all ${#plugins[@]} plugins: $startup_ms ms
   "that loads them all pays this too)"
 echo "target: HES >= 3x faster than osgconv on .osgt -> .osgt: ratio $ratio, $met"
 echo "(load average at the end: $(cut -d' ' -f1-3 /proc/loadavg); figures from a busy machine vary)"
+
+# The segmentation pipeline on the shared cases and the phantom: Dice against the expert mask and
+# the levelset and surface stage times (median of $runs), and peak resident memory of the whole
+# `hes-pipeline segment` process. Issue 3's targets are printed beside them.
+hes_pipeline=$build_dir/bin/hes-pipeline
+if [[ -x $hes_pipeline ]]; then
+  "$hes_pipeline" phantom "$work/phantom" >/dev/null
+  echo
+  echo "Segmentation (hes-pipeline segment --case, default parameters; stage times median of $runs):"
+  printf '%-20s %7s %12s %12s %14s\n' "case" "Dice" "levelset ms" "surface ms" "peak RSS MB"
+  for case_dir in "$shared/chaos-mr-t2spir-1" "$shared/ircadb-ct-1.17" "$work/phantom"; do
+    [[ -f $case_dir/case.json ]] || continue
+    levelset=() surface=() dice="" rss=""
+    for ((i = 0; i < runs; i++)); do
+      log=$work/segment.log
+      if [[ -x /usr/bin/time ]]; then
+        /usr/bin/time -f "rss_kb %M" -o "$work/time.txt" "$hes_pipeline" segment --case "$case_dir" \
+          --out "$work/mask.mha" --mesh "$work/liver.stl" >"$log" 2>&1 || { cat "$log" >&2; exit 1; }
+        rss=$(awk '/rss_kb/ { printf "%.0f", $2 / 1024 }' "$work/time.txt")
+      else
+        "$hes_pipeline" segment --case "$case_dir" --out "$work/mask.mha" \
+          --mesh "$work/liver.stl" >"$log" 2>&1 || { cat "$log" >&2; exit 1; }
+        rss="n/a"
+      fi
+      levelset+=("$(awk '/levelset done in/ { print $(NF - 1) * 1000 }' "$log")")
+      surface+=("$(awk '/surface done in/ { print $(NF - 1) * 1000 }' "$log")")
+      dice=$(awk '/^Dice/ { print $2 }' "$log")
+    done
+    printf '%-20s %7s %12s %12s %14s\n' "$(basename "$case_dir")" "$dice" \
+      "$(printf '%s\n' "${levelset[@]}" | median_ms)" "$(printf '%s\n' "${surface[@]}" | median_ms)" "$rss"
+  done
+  echo "targets: Dice >= 0.90 (MRI, CT), >= 0.95 (phantom); levelset < 1000 ms (MRI), < 6000 ms (CT);"
+  echo "surface < 300 ms; peak RSS on ircadb-ct-1.17 < 1024 MB. Peers (ITK, VTK): scripts/run-peer-benchmark.sh"
+fi
 
 if [[ -x $build_dir/bin/sg_bench ]]; then
   echo

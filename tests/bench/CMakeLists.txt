@@ -1,5 +1,6 @@
 # Benchmarks print figures; they are not timed tests. `ninja benchmark` runs
-# scripts/run-benchmark.sh: whole-process hes-conv against osgconv, then sg_bench.
+# scripts/run-benchmark.sh: whole-process hes-conv against osgconv, hes-pipeline on the real
+# cases, then sg_bench.
 find_package(benchmark REQUIRED)
 
 add_executable(sg_bench SmoothingBench.cpp)
@@ -10,10 +11,10 @@ target_compile_definitions(sg_bench PRIVATE
 add_custom_target(benchmark
   COMMAND ${CMAKE_COMMAND} -E env "HES_SHARED_DATA=${HES_SHARED_DATA}"
           bash ${CMAKE_SOURCE_DIR}/scripts/run-benchmark.sh ${CMAKE_BINARY_DIR}
-  DEPENDS hes-conv sg_bench
+  DEPENDS hes-conv hes-pipeline sg_bench
   USES_TERMINAL
   COMMENT "hes-conv against osgconv, and the smoothing micro benchmark")
-foreach(plugin stl osgt)
+foreach(plugin stl osgt dicom_stage levelset_stage surface_stage volume_stage)
   if(TARGET hesplugin_${plugin})
     add_dependencies(benchmark hesplugin_${plugin})
   endif()
