@@ -2,6 +2,14 @@
 # (libinsighttoolkit5-dev) and VTK 9.1 (libvtk9-dev). CI does not install them; each target
 # builds only when its peer is found.
 
+# ITK 5.2's itk_compiler_detection.h stops clang 14 with "Unsupported compiler"; the peers are
+# built by the GCC build only (the sanitizer and fuzzer builds use clang).
+if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  message(STATUS "Peer benchmark skipped: ITK 5.2's headers refuse ${CMAKE_CXX_COMPILER_ID}; "
+                 "build with GCC")
+  return()
+endif()
+
 # Debian's GDCM (an ITK dependency) lists tools that libgdcm-tools would install and reports
 # each missing one; those status lines say nothing about the peers, so they are held back.
 set(hes_saved_log_level "${CMAKE_MESSAGE_LOG_LEVEL}")
