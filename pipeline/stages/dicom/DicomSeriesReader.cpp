@@ -91,9 +91,10 @@ DicomReadResult readSeries(const fs::path& folder, const DicomReadOptions& optio
     }
   } else if (scan.series.size() > 1) {
     return fail(sg::Diagnostic::inFile(
-        where,
-        std::to_string(scan.series.size()) +
-            " series in this folder; choose one by its SeriesInstanceUID:" + seriesList(scan)));
+        where, std::to_string(scan.series.size()) +
+                   " series in this folder; choose one by its SeriesInstanceUID (hes-pipeline "
+                   "--series UID, or the dicom stage's series parameter):" +
+                   seriesList(scan)));
   } else {
     chosen = &scan.series.front();
   }

@@ -107,6 +107,7 @@ TEST_F(SegmentBadInput, TwoSeriesWithoutSeriesOption) {
   const std::string e = refused("--dicom", in_);
   EXPECT_CONTAINS(e, in_.string());
   EXPECT_CONTAINS(e, "2 series");
+  EXPECT_CONTAINS(e, "--series UID");
   EXPECT_CONTAINS(e, seriesUid(in_ / "liver" / "IM0001.dcm"));
   EXPECT_CONTAINS(e, seriesUid(in_ / "brain" / "brain_002.dcm"));
 }
