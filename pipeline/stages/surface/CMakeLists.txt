@@ -6,8 +6,8 @@ add_library(hes_stage_surface_objects STATIC SurfaceExtraction.cpp MarchingCubes
 set_target_properties(hes_stage_surface_objects PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_include_directories(hes_stage_surface_objects PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(hes_stage_surface_objects PUBLIC pipeline)
-# The inner loops (blur taps, slice scans) need GCC's full vectoriser, which -O2 leaves cheap.
-set_source_files_properties(GaussianSmoothing.cpp MarchingCubes.cpp PROPERTIES
+# The inner loops (blur taps, slice scans, the mask to samples) need GCC's full vectoriser, which -O2 leaves cheap.
+set_source_files_properties(GaussianSmoothing.cpp MarchingCubes.cpp SurfaceExtraction.cpp PROPERTIES
                             COMPILE_OPTIONS "$<$<NOT:$<CONFIG:Debug>>:-O3>")
 
 # The surface stage plugin, loaded by name through sg::Registry.

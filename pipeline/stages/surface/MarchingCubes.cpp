@@ -48,6 +48,9 @@ class Extraction {
       s.yEdges.assign(n, -1);
     }
     zEdges_.assign(n, -1);
+    // Looked up for every vertex: a copy here saves a call each time.
+    for (int e = 0; e < MarchingCubesTable::kEdges; ++e)
+      edgeCorners_[e] = MarchingCubesTable::edgeCorners(e);
   }
 
   IndexedTriangles run() {
@@ -86,27 +89,31 @@ class Extraction {
     }
     const int cx = nx_ - 1;
     const float iso = static_cast<float>(iso_);
-    const auto in = [&](std::size_t i) { return s.values[i] > iso ? 1 : 0; };
     for (int y = 0; y + 1 < ny_; ++y) {
-      const std::size_t row = std::size_t(y) * nx_;
+      const float* a = s.values.data() + std::size_t(y) * nx_;
+      const float* b = a + nx_;
       std::uint8_t* codes = s.codes.data() + std::size_t(y) * cx;
-      int first = cx, last = -1;
-      bool full = true;
-      int left = in(row) | (in(row + nx_) << 2);
+      // Branch-free, so that the compiler vectorises it; the spans are found afterwards.
       for (int x = 0; x < cx; ++x) {
-        const int right = in(row + x + 1) | (in(row + nx_ + x + 1) << 2);
-        const int code = left | (right << 1);
-        codes[x] = static_cast<std::uint8_t>(code);
-        if (code != 0) {
-          first = std::min(first, x);
-          last = x;
-        }
-        full = full && code == 15;
-        left = right;
+        codes[x] = static_cast<std::uint8_t>((a[x] > iso) | ((a[x + 1] > iso) << 1) |
+                                             ((b[x] > iso) << 2) | ((b[x + 1] > iso) << 3));
       }
-      s.firstCode[y] = first;
+      const std::uint8_t* end = codes + cx;
+      const std::uint8_t* first = std::find_if(static_cast<const std::uint8_t*>(codes), end,
+                                               [](std::uint8_t c) { return c != 0; });
+      int last = -1;
+      if (first != end) {
+        const std::uint8_t* back = end - 1;
+        while (*back == 0)
+          --back;
+        last = int(back - codes);
+      }
+      s.firstCode[y] = int(first - codes);
       s.lastCode[y] = last;
-      s.rowFull[y] = full ? 1 : 0;
+      s.rowFull[y] = std::all_of(static_cast<const std::uint8_t*>(codes), end,
+                                 [](std::uint8_t c) { return c == 15; })
+                         ? 1
+                         : 0;
     }
   }
 
@@ -172,7 +179,7 @@ class Extraction {
 
   // The shared vertex on one edge of cube (x, y, z_), made by whichever cube reaches it first.
   std::int32_t edgeVertex(int x, int y, int edge, const float* v) {
-    const auto [low, high] = MarchingCubesTable::edgeCorners(edge);
+    const auto [low, high] = edgeCorners_[edge];
     const int dx = low & 1, dy = (low >> 1) & 1, dz = (low >> 2) & 1;
     const std::size_t at = std::size_t(y + dy) * nx_ + std::size_t(x + dx);
     // The low slice's edges were made in this layer or the one before; the rest in this layer.
@@ -192,6 +199,7 @@ class Extraction {
   const MarchingCubes::SliceSource& source_;
   int nx_, ny_, nz_;
   const MarchingCubesTable& table_;
+  std::array<std::array<int, 2>, MarchingCubesTable::kEdges> edgeCorners_{};
   glm::dvec3 base_{0.0};
   glm::dmat3 axes_{1.0};
   bool flip_ = false;
