@@ -265,7 +265,7 @@ std::optional<sg::Diagnostic> validate(const ImageVolume& image, const LevelSetP
       return sg::Diagnostic::inFile(file, out.str());
     }
   if (p.maxIterations < 0 || p.reinitInterval < 1 || p.propagationWeight < 0 ||
-      p.curvatureWeight < 0 || p.openingRadiusMm < 0 || p.initialRadiusMm < 0)
+      p.curvatureWeight < 0 || p.openingRadiusMm < 0 || p.initialRadiusMm < 0 || p.lowerSpreads < 0)
     return sg::Diagnostic::inFile(file, "negative weight, radius or iteration count");
   return std::nullopt;
 }
@@ -376,7 +376,7 @@ std::variant<sg::ref_ptr<LabelVolume>, sg::Diagnostic> segmentThresholdLevelSet(
   // window region darker than the core's median by lowerSpreads robust spreads leave it, and a
   // second opening cuts what still bridges to neighbours through them. The speed below keeps
   // the given window, so the evolution takes back the organ's own dark rim.
-  bool refined = false;
+  bool opened = false;
   if (refinesWindow(image, p)) {
     Mask first = region;
     const Mask core = open(first);
@@ -393,12 +393,12 @@ std::variant<sg::ref_ptr<LabelVolume>, sg::Diagnostic> segmentThresholdLevelSet(
       // Only small ones: filling a large cavity can close a ring of neighbours onto the organ.
       levelset::fillSmallHoles(region, roi.dims,
                                std::size_t(std::ceil(kNoiseHoleMm3 / (h.x * h.y * h.z))));
-      refined = true;
     } else {
       region = std::move(first);
+      opened = true;
     }
   }
-  if (refined || !refinesWindow(image, p)) open(region);
+  if (!opened) open(region);
   // Spheres around the seeds, so that every seed starts inside the front.
   std::vector<glm::ivec3> sphereVoxels;
   {
