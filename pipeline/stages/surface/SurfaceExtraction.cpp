@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <memory>
 #include <optional>
 #include <string>
 
@@ -52,32 +53,46 @@ std::optional<std::string> checkInputs(const LabelVolume& mask, const SurfaceOpt
   return std::nullopt;
 }
 
-// The smallest box holding every non-zero voxel; false when there is none.
-bool nonZeroBounds(const LabelVolume& mask, glm::ivec3& lo, glm::ivec3& hi) {
+// The smallest box holding every non-zero voxel (false when there is none), and per slice of
+// the grid the number of rows that hold one, which tells the slabs of marching cubes how much
+// surface to expect where.
+bool nonZeroBounds(const LabelVolume& mask, glm::ivec3& lo, glm::ivec3& hi,
+                   std::vector<std::uint32_t>& rowsPerSlice) {
   const VolumeGeometry& g = mask.geometry;
-  lo = g.dims;
-  hi = glm::ivec3(-1);
-  for (int k = 0; k < g.dims.z; ++k) {
-    for (int j = 0; j < g.dims.y; ++j) {
-      const std::uint8_t* row = mask.voxels.data() + g.index(0, j, k);
-      const std::uint8_t* end = row + g.dims.x;
-      const std::uint8_t* first = row;
-      // Most rows are empty: test eight voxels at a time.
-      while (end - first >= 8) {
-        std::uint64_t word;
-        std::memcpy(&word, first, 8);
-        if (word != 0) break;
-        first += 8;
+  rowsPerSlice.assign(std::size_t(g.dims.z), 0);
+  // Two halves of the slices at once: on a CT grid this scan reads tens of megabytes.
+  struct Part {
+    glm::ivec3 lo, hi;
+  };
+  Part parts[2] = {{g.dims, glm::ivec3(-1)}, {g.dims, glm::ivec3(-1)}};
+  MarchingCubes::forEachSlab(2, [&](std::size_t part) {
+    Part& p = parts[part];
+    const int kBegin = part == 0 ? 0 : g.dims.z / 2, kEnd = part == 0 ? g.dims.z / 2 : g.dims.z;
+    for (int k = kBegin; k < kEnd; ++k) {
+      for (int j = 0; j < g.dims.y; ++j) {
+        const std::uint8_t* row = mask.voxels.data() + g.index(0, j, k);
+        const std::uint8_t* end = row + g.dims.x;
+        const std::uint8_t* first = row;
+        // Most rows are empty: test eight voxels at a time.
+        while (end - first >= 8) {
+          std::uint64_t word;
+          std::memcpy(&word, first, 8);
+          if (word != 0) break;
+          first += 8;
+        }
+        first = std::find_if(first, end, [](std::uint8_t v) { return v != 0; });
+        if (first == end) continue;
+        const std::uint8_t* last = end - 1;
+        while (*last == 0)
+          --last;
+        ++rowsPerSlice[std::size_t(k)];
+        p.lo = glm::min(p.lo, glm::ivec3(int(first - row), j, k));
+        p.hi = glm::max(p.hi, glm::ivec3(int(last - row), j, k));
       }
-      first = std::find_if(first, end, [](std::uint8_t v) { return v != 0; });
-      if (first == end) continue;
-      const std::uint8_t* last = end - 1;
-      while (*last == 0)
-        --last;
-      lo = glm::min(lo, glm::ivec3(int(first - row), j, k));
-      hi = glm::max(hi, glm::ivec3(int(last - row), j, k));
     }
-  }
+  });
+  lo = glm::min(parts[0].lo, parts[1].lo);
+  hi = glm::max(parts[0].hi, parts[1].hi);
   return hi.x >= 0;
 }
 
@@ -87,37 +102,59 @@ std::variant<sg::ref_ptr<SurfaceMesh>, sg::Diagnostic> extractSurface(
     const LabelVolume& mask, const SurfaceOptions& options) {
   if (auto problem = checkInputs(mask, options)) return error(*problem);
   glm::ivec3 lo, hi;
-  if (!nonZeroBounds(mask, lo, hi)) return error("no voxels in the mask");
+  std::vector<std::uint32_t> rowsPerSlice;
+  if (!nonZeroBounds(mask, lo, hi, rowsPerSlice)) return error("no voxels in the mask");
+  // Box slice k is grid slice boxLo.z + k.
+  const auto workFrom = [&](int boxLoZ, int depth) {
+    std::vector<std::uint32_t> work(std::size_t(depth), 0);
+    for (int k = 0; k < depth; ++k) {
+      const int z = boxLoZ + k;
+      if (z >= 0 && z < mask.geometry.dims.z) work[std::size_t(k)] = rowsPerSlice[std::size_t(z)];
+    }
+    return work;
+  };
 
   const MarchingCubes marchingCubes(mask.geometry, options.isoValue);
-  IndexedTriangles soup;
+  SlabbedTriangles slabs;
   if (options.smoothingSigmaMm > 0.0) {
     // The blur spreads the mask by the kernel's radius: extract over that larger box.
     const glm::ivec3 r = GaussianSmoothing::radius(mask.geometry, options.smoothingSigmaMm);
     const glm::ivec3 boxLo = lo - r, boxSize = hi - lo + 1 + 2 * r;
-    GaussianSmoothing smoothing(mask, options.smoothingSigmaMm, boxLo, boxSize);
-    soup = marchingCubes.extract(boxLo, boxSize, [&](int k, float* samples, std::ptrdiff_t stride) {
-      smoothing.slice(k, samples, stride);
-    });
-    if (soup.triangles.empty()) {
+    // Each slab streams through a blur of its own.
+    slabs = marchingCubes.extractSlabs(
+        boxLo, boxSize,
+        [&]() -> MarchingCubes::SliceSource {
+          auto smoothing =
+              std::make_shared<GaussianSmoothing>(mask, options.smoothingSigmaMm, boxLo, boxSize);
+          return [smoothing](int k, float* samples, std::ptrdiff_t stride) {
+            smoothing->slice(k, samples, stride);
+          };
+        },
+        0, workFrom(boxLo.z, boxSize.z));
+    if (slabs.triangleCount == 0) {
       return error("the smoothed mask stays below the iso value " +
                    std::to_string(options.isoValue) + ": the mask is too thin for a sigma of " +
                    std::to_string(options.smoothingSigmaMm) + " mm");
     }
   } else {
     const glm::ivec3 boxSize = hi - lo + 1;
-    soup = marchingCubes.extract(lo, boxSize, [&](int k, float* samples, std::ptrdiff_t stride) {
-      for (int j = 0; j < boxSize.y; ++j) {
-        const std::uint8_t* row =
-            mask.voxels.data() + mask.geometry.index(lo.x, lo.y + j, lo.z + k);
-        float* out = samples + j * stride;
-        for (int i = 0; i < boxSize.x; ++i)
-          out[i] = row[i] ? 1.0f : 0.0f;
-      }
-    });
+    slabs = marchingCubes.extractSlabs(
+        lo, boxSize,
+        [&]() -> MarchingCubes::SliceSource {
+          return [&mask, lo, boxSize](int k, float* samples, std::ptrdiff_t stride) {
+            for (int j = 0; j < boxSize.y; ++j) {
+              const std::uint8_t* row =
+                  mask.voxels.data() + mask.geometry.index(lo.x, lo.y + j, lo.z + k);
+              float* out = samples + j * stride;
+              for (int i = 0; i < boxSize.x; ++i)
+                out[i] = row[i] ? 1.0f : 0.0f;
+            }
+          };
+        },
+        0, workFrom(lo.z, boxSize.z));
   }
   std::string failure;
-  auto surface = ClosedMeshBuilder::build(soup, failure);
+  auto surface = ClosedMeshBuilder::build(slabs, failure);
   if (!surface) return error(failure);
   return surface;
 }

@@ -1,6 +1,6 @@
 hes_add_test(surface_tests SOURCES SurfaceExtractionTest.cpp MarchingCubesTest.cpp
                                    MarchingCubesTableTest.cpp GaussianSmoothingTest.cpp
-                                   ClosedMeshBuilderTest.cpp
+                                   ClosedMeshBuilderTest.cpp MarchingCubesSlabsTest.cpp
                                    TestShapes.cpp
              LIBRARIES hes_stage_surface_objects)
 

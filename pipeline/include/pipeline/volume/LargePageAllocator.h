@@ -14,19 +14,27 @@ namespace hes::pipeline {
 // hundred MiB: with 4 KiB pages, first touching it costs tens of thousands of page faults, and in
 // a virtual machine those took as long as the segmentation itself (5.9 s -> 3.4 s on the
 // 512 x 512 x 119 case). Small buffers go through operator new as usual.
-template <class T>
+//
+// `MinBytes` is the smallest buffer that gets them: below 2 MiB a buffer takes a whole large page
+// anyway, which pays for short-lived buffers of a few hundred kilobytes (one fault instead of a
+// hundred) but would waste memory on long-lived ones.
+template <class T, std::size_t MinBytes = (std::size_t(2) << 20)>
 struct LargePageAllocator {
   using value_type = T;
   static constexpr std::size_t kPage = std::size_t(2) << 20;
+  template <class U>
+  struct rebind {
+    using other = LargePageAllocator<U, MinBytes>;
+  };
 
   LargePageAllocator() noexcept = default;
   template <class U>
-  LargePageAllocator(const LargePageAllocator<U>&) noexcept {}
+  LargePageAllocator(const LargePageAllocator<U, MinBytes>&) noexcept {}
 
   T* allocate(std::size_t n) {
     if (n > std::size_t(-1) / sizeof(T)) throw std::bad_array_new_length();
     const std::size_t bytes = n * sizeof(T);
-    if (bytes < kPage) return static_cast<T*>(::operator new(bytes));
+    if (bytes < MinBytes) return static_cast<T*>(::operator new(bytes));
     const std::size_t rounded = (bytes + kPage - 1) / kPage * kPage;
     void* p = std::aligned_alloc(kPage, rounded);
     if (!p) throw std::bad_alloc();
@@ -34,13 +42,13 @@ struct LargePageAllocator {
     return static_cast<T*>(p);
   }
   void deallocate(T* p, std::size_t n) noexcept {
-    if (n * sizeof(T) < kPage)
+    if (n * sizeof(T) < MinBytes)
       ::operator delete(p);
     else
       std::free(p);
   }
   template <class U>
-  bool operator==(const LargePageAllocator<U>&) const noexcept {
+  bool operator==(const LargePageAllocator<U, MinBytes>&) const noexcept {
     return true;
   }
 };
@@ -48,5 +56,9 @@ struct LargePageAllocator {
 // A vector for voxel data: large ones get large pages.
 template <class T>
 using VoxelBuffer = std::vector<T, LargePageAllocator<T>>;
+
+// A vector for work arrays of a few hundred kilobytes and up that live for one computation.
+template <class T>
+using WorkBuffer = std::vector<T, LargePageAllocator<T, (std::size_t(256) << 10)>>;
 
 }  // namespace hes::pipeline
