@@ -285,8 +285,11 @@ std::int32_t MarchingCubesSlab::edgeVertex(int x, int y, int edge, const float* 
   if (slot >= (edge < 8 && !dz ? previousLayerStart_ : layerStart_)) return slot;
   const double fraction = std::clamp((iso_ - v[low]) / (double(v[high]) - double(v[low])),
                                      kMinFraction, 1.0 - kMinFraction);
-  glm::dvec3 local(x + dx, y + dy, z_ + dz);
-  local[edge >> 2] += fraction;
+  // Selected, not indexed: writing one lane of a vector in memory and reading it whole stalls.
+  const int axis = edge >> 2;
+  const glm::dvec3 local(x + dx + (axis == 0 ? fraction : 0.0),
+                         y + dy + (axis == 1 ? fraction : 0.0),
+                         z_ + dz + (axis == 2 ? fraction : 0.0));
   slot = static_cast<std::int32_t>(out_.points.size());
   out_.points.push_back(base_ + axes_ * local);
   if (z_ == zBegin_ && zBegin_ > 0 && edge < 8 && !dz) {
