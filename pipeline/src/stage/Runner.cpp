@@ -9,8 +9,10 @@
 #include <system_error>
 
 #include "pipeline/mesh/SurfaceMesh.h"
+#include "pipeline/texture/TextureSet.h"
 #include "pipeline/volume/Volume.h"
 #include "sg/io/FileIO.h"
+#include "sg/nodes/Node.h"
 
 namespace hes::pipeline {
 namespace {
@@ -51,12 +53,17 @@ bool hasType(const sg::Object* object, DataType type) {
       return dynamic_cast<const LabelVolume*>(object) != nullptr;
     case DataType::SurfaceMesh:
       return dynamic_cast<const SurfaceMesh*>(object) != nullptr;
+    case DataType::TextureSet:
+      return dynamic_cast<const TextureSet*>(object) != nullptr;
+    case DataType::Scene:
+      return dynamic_cast<const sg::Node*>(object) != nullptr;
   }
   return false;
 }
 
 std::optional<DataType> typeOf(const sg::Object* object) {
-  for (auto type : {DataType::ImageVolume, DataType::LabelVolume, DataType::SurfaceMesh}) {
+  for (auto type : {DataType::ImageVolume, DataType::LabelVolume, DataType::SurfaceMesh,
+                    DataType::TextureSet, DataType::Scene}) {
     if (hasType(object, type)) return type;
   }
   return std::nullopt;

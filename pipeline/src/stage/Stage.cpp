@@ -10,6 +10,10 @@ const char* toString(DataType type) {
       return "LabelVolume";
     case DataType::SurfaceMesh:
       return "SurfaceMesh";
+    case DataType::TextureSet:
+      return "TextureSet";
+    case DataType::Scene:
+      return "Scene";
   }
   return "unknown";
 }

@@ -17,7 +17,8 @@ namespace hes::pipeline {
 // What flows between stages. Data travels as sg::ref_ptr<sg::Object> so that a stage plugin
 // needs no knowledge of the others; the runner checks the declared types before a run starts and
 // each stage checks the object it is given.
-enum class DataType { ImageVolume, LabelVolume, SurfaceMesh };
+// TextureSet: pipeline/texture/TextureSet.h; Scene: an sg::Node, the root of a scene graph.
+enum class DataType { ImageVolume, LabelVolume, SurfaceMesh, TextureSet, Scene };
 const char* toString(DataType type);
 
 enum class ParameterType { Int, Double, String, Bool, IVec3List, DVec3List };
