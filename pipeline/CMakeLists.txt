@@ -15,9 +15,13 @@ set_target_properties(pipeline PROPERTIES VERSION ${PROJECT_VERSION}
 install(TARGETS pipeline EXPORT HESTargets LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(DIRECTORY include/pipeline DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 
+# For work in progress: folders named here (pipeline/stages/<name> and tests/pipeline/<name>)
+# stay out of the build.
+set(HES_SKIP_STAGES "" CACHE STRING "stage folders to leave out of the build, e.g. smooth;uv")
 file(GLOB stage_dirs LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/stages/*)
 foreach(dir ${stage_dirs})
-  if(IS_DIRECTORY ${dir} AND EXISTS ${dir}/CMakeLists.txt)
+  get_filename_component(part ${dir} NAME)
+  if(IS_DIRECTORY ${dir} AND EXISTS ${dir}/CMakeLists.txt AND NOT part IN_LIST HES_SKIP_STAGES)
     add_subdirectory(${dir})
   endif()
 endforeach()

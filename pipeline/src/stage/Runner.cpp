@@ -78,6 +78,10 @@ void hashBytes(std::uint64_t& hash, const std::string& bytes) {
 
 }  // namespace
 
+bool holdsType(const sg::Object* object, DataType type) {
+  return hasType(object, type);
+}
+
 std::variant<std::vector<ChainStep>, sg::Diagnostic> readPreset(const std::filesystem::path& file) {
   const std::string where = file.string();
   std::ifstream in(file, std::ios::binary);
@@ -248,7 +252,7 @@ RunOutcome runChain(const std::vector<sg::ref_ptr<Stage>>& stages,
     }
     observer.stageFinished(n, stage.name(), took, !result.error);
     outcome.warnings.insert(outcome.warnings.end(), result.warnings.begin(), result.warnings.end());
-    outcome.stages.push_back({stage.name(), took, result.counts, resolved[n]});
+    outcome.stages.push_back({stage.name(), took, result.counts, resolved[n], ""});
     if (result.error) {
       outcome.error = result.error;
       break;
@@ -304,8 +308,10 @@ std::string reportJson(const RunOutcome& outcome, const std::string& inputHash,
     Json parameters = Json::object();
     for (const auto& [key, value] : stage.parameters)
       parameters[key] = value;
-    stageList.push_back(
-        {{"name", stage.name}, {"ms", stage.ms}, {"counts", counts}, {"parameters", parameters}});
+    Json entry = {
+        {"name", stage.name}, {"ms", stage.ms}, {"counts", counts}, {"parameters", parameters}};
+    if (!stage.role.empty()) entry["role"] = stage.role;
+    stageList.push_back(entry);
   }
   report["stages"] = stageList;
   if (outcome.error) report["error"] = outcome.error->format();

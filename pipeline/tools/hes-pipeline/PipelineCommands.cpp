@@ -10,6 +10,7 @@
 #include "MaskComparison.h"
 #include "OutputFiles.h"
 #include "Phantom.h"
+#include "SegmentationSource.h"
 #include "TerminalProgress.h"
 #include "pipeline/io/MetaImage.h"
 #include "pipeline/stage/Parameters.h"
@@ -201,35 +202,54 @@ int runPreset(const RunArguments& a) {
   return 0;
 }
 
-int segment(SegmentArguments a) {
+std::variant<SegmentationSource, std::string> resolveSegmentation(SegmentArguments a,
+                                                                  const char* command) {
   if (!a.caseDir.empty()) {
-    if (auto bad = applyCase(a)) return fail(*bad);
+    if (auto bad = applyCase(a)) return *bad;
   }
   if (!a.haveLower || !a.haveUpper) {
-    return fail("segment needs --lower and --upper (or --case DIR, whose case.json has them)");
+    return std::string(command) +
+           " needs --lower and --upper (or --case DIR, whose case.json has them)";
   }
   const bool inMm = !a.seedsMm.empty();
   const auto& seedTexts = inMm ? a.seedsMm : a.seeds;
   if (seedTexts.size() != 3) {
-    return fail("segment needs three seeds (--seed i,j,k or --seed-mm x,y,z, three times); got " +
-                std::to_string(seedTexts.size()));
+    return std::string(command) +
+           " needs three seeds (--seed i,j,k or --seed-mm x,y,z, three times); got " +
+           std::to_string(seedTexts.size());
   }
   std::string seeds;
   for (const auto& text : seedTexts) {
     const bool good = inMm ? parseDVec3List(text).has_value() && parseDVec3List(text)->size() == 1
                            : parseIVec3List(text).has_value() && parseIVec3List(text)->size() == 1;
-    if (!good) return fail("bad seed '" + text + "': three numbers separated by commas");
+    if (!good) return "bad seed '" + text + "': three numbers separated by commas";
     seeds += (seeds.empty() ? "" : ";") + text;
   }
   if (!(a.lower < a.upper)) {
-    return fail("--lower (" + std::to_string(a.lower) + ") must be below --upper (" +
-                std::to_string(a.upper) + ")");
+    return "--lower (" + std::to_string(a.lower) + ") must be below --upper (" +
+           std::to_string(a.upper) + ")";
   }
-  const std::string source = a.dicom.empty() ? a.volume : a.dicom;
   std::error_code ec;
-  if (!a.dicom.empty() && !fs::is_directory(a.dicom, ec)) {
-    return fail(a.dicom + ": no such folder");
-  }
+  if (!a.dicom.empty() && !fs::is_directory(a.dicom, ec)) return a.dicom + ": no such folder";
+  SegmentationSource out;
+  const bool fromDicom = !a.dicom.empty();
+  out.source = fromDicom ? a.dicom : a.volume;
+  out.sourceStage = fromDicom ? "dicom" : "volume";
+  out.sourceValues = {{"folder", a.dicom}, {"series", a.series}};
+  if (!fromDicom) out.sourceValues = {{"file", a.volume}};
+  out.levelsetValues = {{inMm ? "seeds_mm" : "seeds", seeds}};
+  out.levelsetValues["lower"] = shortest(a.lower);
+  out.levelsetValues["upper"] = shortest(a.upper);
+  out.truth = a.truth;
+  return out;
+}
+
+int segment(SegmentArguments a) {
+  auto resolved = resolveSegmentation(a, "segment");
+  if (auto* bad = std::get_if<std::string>(&resolved)) return fail(*bad);
+  const SegmentationSource input = std::get<SegmentationSource>(resolved);
+  a.truth = input.truth;
+  const std::string& source = input.source;
   sg::Registry registry;
   if (auto bad = checkWritable(a.out, DataType::LabelVolume, registry)) return fail(*bad);
   if (!a.mesh.empty()) {
@@ -247,15 +267,12 @@ int segment(SegmentArguments a) {
   }
 
   LoadedChain chain;
-  const bool fromDicom = !a.dicom.empty();
-  const std::string sourceStage = fromDicom ? "dicom" : "volume";
-  ParameterValues sourceValues{{"folder", a.dicom}, {"series", a.series}};
-  if (!fromDicom) sourceValues = {{"file", a.volume}};
-  if (auto error = load(registry, sourceStage, sourceValues, chain)) return fail(error->format());
-  ParameterValues levelset{{inMm ? "seeds_mm" : "seeds", seeds}};
-  levelset["lower"] = shortest(a.lower);
-  levelset["upper"] = shortest(a.upper);
-  if (auto error = load(registry, "levelset", levelset, chain)) return fail(error->format());
+  if (auto error = load(registry, input.sourceStage, input.sourceValues, chain)) {
+    return fail(error->format());
+  }
+  if (auto error = load(registry, "levelset", input.levelsetValues, chain)) {
+    return fail(error->format());
+  }
   const std::size_t maskIndex = chain.stages.size() - 1;
   if (!a.mesh.empty()) {
     if (auto error = load(registry, "surface", {}, chain)) return fail(error->format());

@@ -26,10 +26,18 @@ struct PhantomArguments {
   std::uint32_t seed = 1;
 };
 
+struct LiverArguments {
+  SegmentArguments input;  // where the series, seeds and window come from (out/mesh unused)
+  std::string out;         // the output folder
+  std::string preset = "paper";
+  bool keep = false;  // also every step's output, in OUTDIR/steps/
+};
+
 // Each returns the process exit code; messages go to stderr, listings and results to stdout.
 int listStages();
 int runPreset(const RunArguments& arguments);
 int segment(SegmentArguments arguments);
 int makePhantom(const PhantomArguments& arguments);
+int liver(LiverArguments arguments);
 
 }  // namespace hes::pipeline

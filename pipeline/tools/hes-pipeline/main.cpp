@@ -4,6 +4,46 @@
 
 #include "PipelineCommands.h"
 
+namespace {
+
+struct InputOptions {
+  CLI::Option* lower;
+  CLI::Option* upper;
+};
+
+// The series, seeds and window options that segment and liver share.
+InputOptions addInputOptions(CLI::App* command, hes::pipeline::SegmentArguments& a) {
+  auto* dicom = command->add_option("--dicom", a.dicom, "DICOM series folder");
+  auto* volume = command->add_option("--volume", a.volume, "MetaImage volume (.mha, .mhd)");
+  auto* caseDir = command->add_option(
+      "--case", a.caseDir, "case folder: series, seeds, window and truth from its case.json");
+  dicom->excludes(volume);
+  caseDir->excludes(dicom)->excludes(volume);
+  command->add_option("--series", a.series, "SeriesInstanceUID when the folder has several");
+  auto* seed = command->add_option("--seed", a.seeds, "seed voxel i,j,k (three times)")
+                   ->take_all()
+                   ->allow_extra_args(false);
+  auto* seedMm = command->add_option("--seed-mm", a.seedsMm, "seed point x,y,z in patient mm")
+                     ->allow_extra_args(false);
+  seed->excludes(seedMm);
+  InputOptions options;
+  options.lower = command->add_option("--lower", a.lower, "lowest intensity of the organ");
+  options.upper = command->add_option("--upper", a.upper, "highest intensity of the organ");
+  command->add_flag("--quiet", a.quiet, "no progress on stderr");
+  return options;
+}
+
+bool haveInput(const hes::pipeline::SegmentArguments& a, const char* command) {
+  if (a.caseDir.empty() && a.dicom.empty() == a.volume.empty()) {
+    std::fprintf(stderr, "hes-pipeline %s: give --dicom DIR, --volume FILE or --case DIR\n",
+                 command);
+    return false;
+  }
+  return true;
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
   CLI::App app{"HES pipeline: DICOM or MetaImage to a liver mask and surface"};
   app.require_subcommand(1);
@@ -26,37 +66,36 @@ int main(int argc, char** argv) {
 
   hes::pipeline::SegmentArguments seg;
   auto* segment = app.add_subcommand("segment", "threshold level set from three seeds");
-  auto* dicom = segment->add_option("--dicom", seg.dicom, "DICOM series folder");
-  auto* volume = segment->add_option("--volume", seg.volume, "MetaImage volume (.mha, .mhd)");
-  auto* caseDir = segment->add_option(
-      "--case", seg.caseDir, "case folder: series, seeds, window and truth from its case.json");
-  dicom->excludes(volume);
-  caseDir->excludes(dicom)->excludes(volume);
-  segment->add_option("--series", seg.series, "SeriesInstanceUID when the folder has several");
-  auto* seed = segment->add_option("--seed", seg.seeds, "seed voxel i,j,k (three times)")
-                   ->take_all()
-                   ->allow_extra_args(false);
-  auto* seedMm = segment->add_option("--seed-mm", seg.seedsMm, "seed point x,y,z in patient mm")
-                     ->allow_extra_args(false);
-  seed->excludes(seedMm);
-  auto* lower = segment->add_option("--lower", seg.lower, "lowest intensity of the organ");
-  auto* upper = segment->add_option("--upper", seg.upper, "highest intensity of the organ");
+  const InputOptions segmentInput = addInputOptions(segment, seg);
   segment->add_option("--out", seg.out, "mask output (.mha or .mhd)")->required();
   segment->add_option("--mesh", seg.mesh, "surface output (any mesh format, e.g. .stl)");
   segment->add_option("--report", seg.report, "write the JSON run report here");
   segment->add_option("--keep", seg.keep, "write every stage's output into this folder");
   segment->add_option("--truth", seg.truth, "reference mask: print Dice and volumes");
-  segment->add_flag("--quiet", seg.quiet, "no progress on stderr");
+
+  hes::pipeline::LiverArguments lv;
+  auto* liver = app.add_subcommand(
+      "liver", "the paper's whole pipeline: segment, mesh, smooth, decimate, texture, scene");
+  const InputOptions liverInput = addInputOptions(liver, lv.input);
+  liver->add_option("--out", lv.out, "output folder: liver.osgt, liver.ply, textures, report.json")
+      ->required();
+  liver->add_option("--preset", lv.preset,
+                    "parameters of the steps: a preset name or a JSON file (default: paper, "
+                    "the paper's Table 1)");
+  liver->add_flag("--keep", lv.keep, "also write every step's output into OUT/steps/");
 
   CLI11_PARSE(app, argc, argv);
   if (app.got_subcommand("stages")) return hes::pipeline::listStages();
   if (app.got_subcommand("phantom")) return hes::pipeline::makePhantom(ph);
   if (app.got_subcommand("run")) return hes::pipeline::runPreset(rn);
-  seg.haveLower = lower->count() > 0;
-  seg.haveUpper = upper->count() > 0;
-  if (seg.caseDir.empty() && seg.dicom.empty() == seg.volume.empty()) {
-    std::fprintf(stderr, "hes-pipeline segment: give --dicom DIR, --volume FILE or --case DIR\n");
-    return 2;
+  if (app.got_subcommand("liver")) {
+    lv.input.haveLower = liverInput.lower->count() > 0;
+    lv.input.haveUpper = liverInput.upper->count() > 0;
+    if (!haveInput(lv.input, "liver")) return 2;
+    return hes::pipeline::liver(lv);
   }
+  seg.haveLower = segmentInput.lower->count() > 0;
+  seg.haveUpper = segmentInput.upper->count() > 0;
+  if (!haveInput(seg, "segment")) return 2;
   return hes::pipeline::segment(seg);
 }

@@ -1,6 +1,8 @@
 // The stage interface and the runner, through the plugins built in this tree.
 #include <gtest/gtest.h>
 
+#include <map>
+
 #include "pipeline/stage/Parameters.h"
 #include "pipeline/stage/Runner.h"
 #include "pipeline/volume/Volume.h"
@@ -29,16 +31,23 @@ sg::ref_ptr<hp::Stage> stage(sg::Registry& registry, const std::string& name) {
 TEST(StageRegistry, ListsTheBuiltStagesWithTypes) {
   sg::Registry registry;
   const auto stages = hp::loadAllStages(registry);
-  std::vector<std::string> names;
+  std::map<std::string, sg::ref_ptr<hp::Stage>> byName;
   for (const auto& s : stages)
-    names.push_back(s->name());
-  EXPECT_EQ(names, (std::vector<std::string>{"dicom", "levelset", "surface", "volume"}));
-  ASSERT_EQ(stages.size(), 4u);
-  EXPECT_TRUE(stages[0]->inputs().empty());
-  EXPECT_EQ(stages[1]->inputs(), std::vector<hp::DataType>{hp::DataType::ImageVolume});
-  EXPECT_EQ(stages[1]->output(), hp::DataType::LabelVolume);
-  EXPECT_EQ(stages[2]->output(), hp::DataType::SurfaceMesh);
+    byName[s->name()] = s;
+  // Sorted by name, each name once.
+  for (std::size_t n = 1; n < stages.size(); ++n)
+    EXPECT_LT(stages[n - 1]->name(), stages[n]->name());
+  for (const char* name : {"dicom", "levelset", "scene", "surface", "volume"})
+    ASSERT_TRUE(byName.count(name)) << name;
+  EXPECT_TRUE(byName["dicom"]->inputs().empty());
+  EXPECT_EQ(byName["levelset"]->inputs(), std::vector<hp::DataType>{hp::DataType::ImageVolume});
+  EXPECT_EQ(byName["levelset"]->output(), hp::DataType::LabelVolume);
+  EXPECT_EQ(byName["surface"]->output(), hp::DataType::SurfaceMesh);
+  EXPECT_EQ(byName["scene"]->inputs(),
+            (std::vector<hp::DataType>{hp::DataType::SurfaceMesh, hp::DataType::TextureSet}));
+  EXPECT_EQ(byName["scene"]->output(), hp::DataType::Scene);
   for (const auto& s : stages) {
+    EXPECT_FALSE(s->description().empty()) << s->name();
     for (const auto& p : s->parameters())
       EXPECT_FALSE(p.help.empty()) << s->name() << p.name;
   }

@@ -28,6 +28,9 @@ std::variant<std::vector<ChainStep>, sg::Diagnostic> readPreset(const std::files
 // that lists the stages there are.
 std::variant<sg::ref_ptr<Stage>, sg::Diagnostic> loadStage(sg::Registry& registry,
                                                            const std::string& name);
+// Whether the object is data of that type (the runner's check of what a stage gave).
+bool holdsType(const sg::Object* object, DataType type);
+
 // Every stage plugin the registry knows, sorted by name.
 std::vector<sg::ref_ptr<Stage>> loadAllStages(sg::Registry& registry);
 
@@ -49,6 +52,7 @@ struct StageRecord {
   double ms = 0;
   std::vector<std::pair<std::string, double>> counts;
   ParameterValues parameters;  // resolved, defaults included
+  std::string role;            // which of several steps of one stage (StageGraph), or empty
 };
 
 struct RunOutcome {

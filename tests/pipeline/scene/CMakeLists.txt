@@ -1,0 +1,1 @@
+hes_add_test(scene_tests SOURCES LiverSceneTest.cpp LIBRARIES hes_stage_scene_objects)
