@@ -11,6 +11,7 @@
 #include "SegmentationSource.h"
 #include "TerminalProgress.h"
 #include "pipeline/io/MetaImage.h"
+#include "pipeline/mesh/SurfaceDistance.h"
 #include "pipeline/mesh/SurfaceMeshGeometry.h"
 #include "pipeline/stage/StageGraph.h"
 #include "pipeline/texture/TextureSet.h"
@@ -63,6 +64,10 @@ double volumeMl(const sg::Geometry& geometry) {
   return volume / 1000.0;
 }
 
+struct SilentProgress : ProgressSink {
+  void progress(double) override {}
+};
+
 double countOf(const StageRecord& record, const std::string& key) {
   for (const auto& [name, value] : record.counts) {
     if (name == key) return value;
@@ -89,6 +94,33 @@ std::optional<sg::Diagnostic> keepSteps(const RunOutcome& outcome, const fs::pat
     written.push_back(file);
   }
   return std::nullopt;
+}
+
+// The final mesh against the expert's: the mean distance of its surface to the marching cubes
+// surface of the reference mask, and both volumes.
+std::variant<nlohmann::json, sg::Diagnostic> compareWithTruth(const sg::Geometry& geometry,
+                                                              const std::string& truthPath,
+                                                              sg::Registry& registry) {
+  auto read = readReferenceMask(truthPath, registry);
+  if (auto* error = std::get_if<sg::Diagnostic>(&read)) return *error;
+  auto surfaceStage = loadStage(registry, "surface");
+  if (auto* error = std::get_if<sg::Diagnostic>(&surfaceStage)) return *error;
+  auto& stage = *std::get<sg::ref_ptr<Stage>>(surfaceStage);
+  auto values = stage.resolve({});
+  if (auto* error = std::get_if<sg::Diagnostic>(&values)) return *error;
+  SilentProgress silent;
+  StageResult result = stage.run({std::get<sg::ref_ptr<LabelVolume>>(read)},
+                                 std::get<ParameterValues>(values), silent);
+  if (result.error) return *result.error;
+  const auto& truth = dynamic_cast<const SurfaceMesh&>(*result.output);
+  const SurfaceDistance distance = surfaceDistance(geometry, truth.mesh);
+  const double truthMl = enclosedVolumeMl(truth.mesh), ml = volumeMl(geometry);
+  return nlohmann::json{{"file", truthPath},
+                        {"mean_distance_mm", distance.mean},
+                        {"p95_distance_mm", distance.p95},
+                        {"max_distance_mm", distance.max},
+                        {"volume_ml", truthMl},
+                        {"volume_change_percent", 100.0 * (ml - truthMl) / truthMl}};
 }
 
 }  // namespace
@@ -161,6 +193,13 @@ int liver(LiverArguments a) {
   auto sceneWritten = registry.writeNode(*scene, sceneFile, sceneOptions);
   if (!sceneWritten.ok()) return fail(sceneWritten.message());
   written.push_back(sceneFile);
+  if (geometry->stateSet) {
+    for (const auto& [unit, texture] : geometry->stateSet->textures) {
+      if (texture.image && !texture.image->fileName.empty()) {
+        written.push_back(out / texture.image->fileName);
+      }
+    }
+  }
   const fs::path plyFile = out / "liver.ply";
   auto plyWritten = registry.writeNode(*geometry, plyFile);
   if (!plyWritten.ok()) {
@@ -185,6 +224,14 @@ int liver(LiverArguments a) {
   for (const auto& file : written)
     files.push_back(fs::relative(file, out, ec).generic_string());
   report["outputs"] = files;
+  if (!input.truth.empty()) {
+    auto compared = compareWithTruth(*geometry, input.truth, registry);
+    if (auto* error = std::get_if<sg::Diagnostic>(&compared)) {
+      removeQuietly(written);
+      return fail(error->format());
+    }
+    report["truth"] = std::get<nlohmann::json>(compared);
+  }
   const fs::path reportFile = out / "report.json";
   if (auto error = writeTextFile(reportFile, report.dump(2) + "\n")) {
     removeQuietly(written);

@@ -202,6 +202,11 @@ int runPreset(const RunArguments& a) {
   return 0;
 }
 
+std::variant<sg::ref_ptr<LabelVolume>, sg::Diagnostic> readReferenceMask(
+    const std::filesystem::path& path, sg::Registry& registry) {
+  return readTruthMask(path, registry);
+}
+
 std::variant<SegmentationSource, std::string> resolveSegmentation(SegmentArguments a,
                                                                   const char* command) {
   if (!a.caseDir.empty()) {

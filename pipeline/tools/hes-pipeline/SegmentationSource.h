@@ -1,10 +1,13 @@
 #pragma once
 
+#include <filesystem>
 #include <string>
 #include <variant>
 
 #include "PipelineCommands.h"
 #include "pipeline/stage/Stage.h"
+#include "pipeline/volume/Volume.h"
+#include "sg/io/Registry.h"
 
 namespace hes::pipeline {
 
@@ -17,6 +20,10 @@ struct SegmentationSource {
   std::string source;  // the folder or file, for the input hash
   std::string truth;   // a reference mask, when the case or the user names one
 };
+
+// A reference mask: a MetaImage, or a DICOM series of a mask (every non-zero voxel inside).
+std::variant<sg::ref_ptr<LabelVolume>, sg::Diagnostic> readReferenceMask(
+    const std::filesystem::path& path, sg::Registry& registry);
 
 std::variant<SegmentationSource, std::string> resolveSegmentation(SegmentArguments arguments,
                                                                   const char* command);
