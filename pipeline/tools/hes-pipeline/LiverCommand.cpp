@@ -242,6 +242,13 @@ int liver(LiverArguments a) {
       "%.1f ml, in %.0f ms\n",
       a.out.c_str(), double(geometry->triangleCount()), double(report["volume_ml"]),
       outcome.totalMs);
+  if (report.contains("truth")) {
+    const auto& t = report["truth"];
+    std::printf(
+        "Against %s: mean distance %.2f mm (95%% within %.2f mm), volume %.1f ml (%+.1f%%)\n",
+        input.truth.c_str(), double(t["mean_distance_mm"]), double(t["p95_distance_mm"]),
+        double(t["volume_ml"]), double(t["volume_change_percent"]));
+  }
   return 0;
 }
 
