@@ -1,0 +1,93 @@
+// The decimate stage: edge-collapse decimation of a closed surface to an exact triangle count.
+#include "EdgeCollapseDecimation.h"
+#include "pipeline/stage/Parameters.h"
+#include "pipeline/stage/Stage.h"
+#include "sg/io/Plugin.h"
+
+namespace hes::pipeline {
+namespace {
+
+class DecimateStage : public Stage {
+ public:
+  std::string name() const override { return "decimate"; }
+  std::string description() const override {
+    return "edge-collapse decimation of a closed surface to an exact triangle count, keeping it "
+           "closed and manifold with no triangle flipped";
+  }
+  std::vector<DataType> inputs() const override { return {DataType::SurfaceMesh}; }
+  DataType output() const override { return DataType::SurfaceMesh; }
+  std::vector<ParameterSpec> parameters() const override {
+    return {{"triangles", ParameterType::Int, "12000",
+             "triangles in the result, exactly: even, at least 4, at most the input's (the "
+             "paper: 12000 for the HPM, 750 for the LPM)"},
+            {"method", ParameterType::String, "edge-length",
+             "edge-length: shortest edge first, merged at its midpoint (the paper's, as ITK's "
+             "SquaredEdgeLengthDecimation); quadric: least Garland-Heckbert quadric error first, "
+             "merged where that error is least (keeps the shape closer)"}};
+  }
+  StageResult run(const StageInputs& inputs, const ParameterValues& values,
+                  ProgressSink& progress) override {
+    StageResult result;
+    try {
+      const auto* input =
+          inputs.size() == 1 ? dynamic_cast<const SurfaceMesh*>(inputs[0].get()) : nullptr;
+      if (!input) {
+        result.error = sg::Diagnostic::inFile("decimate", "needs one SurfaceMesh as input");
+        return result;
+      }
+      DecimationOptions options;
+      const std::string trianglesText = valueOf(values, "triangles", "12000");
+      const auto triangles = parseInt(trianglesText);
+      if (!triangles || *triangles <= 0) {
+        result.error = sg::Diagnostic::inFile(
+            "decimate",
+            "parameter 'triangles' must be a positive whole number, not '" + trianglesText + "'");
+        return result;
+      }
+      const std::string methodText = valueOf(values, "method", "edge-length");
+      const auto method = parseDecimationMethod(methodText);
+      if (!method) {
+        result.error = sg::Diagnostic::inFile(
+            "decimate",
+            "parameter 'method' must be 'edge-length' or 'quadric', not '" + methodText + "'");
+        return result;
+      }
+      options.targetTriangles = std::size_t(*triangles);
+      options.method = *method;
+      options.progress = [&progress](double f) { progress.progress(f); };
+      progress.progress(0.0);
+
+      auto output = SurfaceMesh::create();
+      output->mesh = input->mesh;  // the input may be shared with the caller
+      auto decimated = EdgeCollapseDecimation(options).run(output->mesh);
+      if (auto* error = std::get_if<sg::Diagnostic>(&decimated)) {
+        result.error = *error;
+        return result;
+      }
+      const auto& report = std::get<DecimationReport>(decimated);
+      result.counts = {{"triangles_in", double(report.trianglesIn)},
+                       {"triangles_out", double(report.trianglesOut)},
+                       {"collapses", double(report.collapses)},
+                       {"rejected_collapses", double(report.rejectedCollapses)},
+                       {"volume_change_percent", report.volumeChangePercent()}};
+      result.output = output;
+    } catch (const std::exception& e) {
+      result.error = sg::Diagnostic::inFile("decimate", e.what());
+    }
+    return result;
+  }
+
+ private:
+  // The runner resolves defaults first; a caller that runs the stage directly may leave them out.
+  static std::string valueOf(const ParameterValues& values, const std::string& key,
+                             const char* fallback) {
+    auto it = values.find(key);
+    return it != values.end() ? it->second : fallback;
+  }
+};
+
+}  // namespace
+}  // namespace hes::pipeline
+
+HES_PLUGIN(HES_PLUGIN_STAGE, "decimate", "decimate",
+           "edge-collapse decimation to an exact triangle count", hes::pipeline::DecimateStage)
