@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The main job on the bundled data: installs what is missing, builds, writes the synthetic phantom
-# case, segments its liver with the case's seeds and window (printing Dice against its truth),
-# and converts the surface to the native format with smoothed normals.
+# case, and runs the paper's whole pipeline on it (hes-pipeline liver: segmentation from the
+# case's seeds and window, surface, smoothing, the two decimated meshes, texture coordinates, the
+# generated texture, the scene), printing how close the model lies to the phantom's true liver.
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 "$root/scripts/setup.sh"
@@ -15,7 +16,6 @@ if [ -f "$out/phantom/case.json" ]; then
 else
   "$bin/hes-pipeline" phantom "$out/phantom"
 fi
-"$bin/hes-pipeline" segment --case "$out/phantom" --out "$out/liver_mask.mha" \
-  --mesh "$out/liver.stl" --report "$out/report.json"
-"$bin/hes-conv" "$out/liver.stl" "$out/liver.osgt" --smooth
-echo "View it with: osgviewer $out/liver.osgt"
+"$bin/hes-pipeline" liver --case "$out/phantom" --out "$out/liver"
+echo "The model: $out/liver/liver.osgt (with liver.ply, liver_texture.png, liver_normal.png and"
+echo "report.json beside it). Look at it with: osgviewer $out/liver/liver.osgt"

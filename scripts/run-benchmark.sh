@@ -149,6 +149,50 @@ if [[ -x $hes_pipeline ]]; then
   echo "surface < 300 ms; peak RSS on ircadb-ct-1.17 < 1024 MB. Peers (ITK, VTK): scripts/run-peer-benchmark.sh"
 fi
 
+# The paper's whole pipeline (issue 4): hes-pipeline liver on each case, wall time of the whole
+# process (DICOM reading and writing the scene, textures and PLY included; no comparison) with its
+# peak memory, median of $runs; then one run with the comparison against the case's expert mask.
+if [[ -x $hes_pipeline ]]; then
+  echo
+  echo "Liver pipeline (hes-pipeline liver --case, preset paper; wall time of the whole process, median of $runs):"
+  printf '%-20s %9s %10s %9s %10s %11s %9s %9s %11s\n' "case" "wall ms" "stages ms" "RSS MB" \
+    "dist mm" "volume %" "degen." "stretch95" "seam edges"
+  for case_dir in "$shared/chaos-mr-t2spir-1" "$shared/ircadb-ct-1.17" "$work/phantom"; do
+    [[ -f $case_dir/case.json ]] || continue
+    walls=() stages=() rss=""
+    for ((i = 0; i < runs; i++)); do
+      log=$work/liver.log
+      start=$(date +%s%N)
+      if [[ -x /usr/bin/time ]]; then
+        /usr/bin/time -f "rss_kb %M" -o "$work/time.txt" "$hes_pipeline" liver --case "$case_dir" \
+          --out "$work/liver" --no-truth --quiet >"$log" 2>&1 || { cat "$log" >&2; exit 1; }
+        rss=$(awk '/rss_kb/ { printf "%.0f", $2 / 1024 }' "$work/time.txt")
+      else
+        "$hes_pipeline" liver --case "$case_dir" --out "$work/liver" --no-truth --quiet \
+          >"$log" 2>&1 || { cat "$log" >&2; exit 1; }
+        rss="n/a"
+      fi
+      end=$(date +%s%N)
+      walls+=("$(((end - start) / 1000))")
+      stages+=("$(awk '/^Wrote/ { print $(NF - 1) * 1000 }' "$log")")
+    done
+    "$hes_pipeline" liver --case "$case_dir" --out "$work/liver" --quiet >"$log" 2>&1 ||
+      { cat "$log" >&2; exit 1; }
+    # "Against ...: mean distance D mm (95% within P mm), volume V ml (+C%)"
+    dist=$(awk '/^Against/ { for (i = 1; i <= NF; ++i) if ($i == "distance") print $(i + 1) }' "$log")
+    change=$(awk '/^Against/ { gsub(/[()%+]/, "", $NF); print $NF }' "$log")
+    report=$work/liver/report.json
+    field() { grep -o "\"$1\": [-0-9.e+]*" "$report" | head -1 | awk '{ print $2 }'; }
+    printf '%-20s %9s %10s %9s %10s %11s %9s %9.2f %11s\n' "$(basename "$case_dir")" \
+      "$(printf '%s\n' "${walls[@]}" | median_ms)" "$(printf '%s\n' "${stages[@]}" | median_ms)" \
+      "$rss" "$dist" "$change" "$(field degenerate_uv_triangles)" "$(field stretch_p95)" \
+      "$(field seam_discontinuities)"
+  done
+  echo "targets: chaos-mr-t2spir-1 < 3000 ms, ircadb-ct-1.17 < 15000 ms with peak RSS < 1024 MB;"
+  echo "mean distance to the expert surface < 3 mm and volume within 5% on chaos-mr-t2spir-1;"
+  echo "no degenerate texture triangles; 95th percentile stretch < 2."
+fi
+
 if [[ -x $build_dir/bin/sg_bench ]]; then
   echo
   echo "Smoothing micro benchmark (sg::smooth on the liver, crease angle pi and pi/2):"

@@ -37,7 +37,7 @@ sg::WriteResult fail(const std::string& name, std::string message) {
 }  // namespace
 
 sg::WriteResult writeImageFile(const sg::Image& image, const std::filesystem::path& file,
-                               const sg::Options&) {
+                               const sg::Options& options) {
   const std::string name = file.string();
   try {
     if (image.width <= 0 || image.height <= 0 || image.channels <= 0 || image.empty())
@@ -60,6 +60,12 @@ sg::WriteResult writeImageFile(const sg::Image& image, const std::filesystem::pa
                          storedType(extension, image.pixelType));
     // sg::Image holds straight alpha (as the reader gives it): write it as it is.
     spec.attribute("oiio:UnassociatedAlpha", 1);
+    // zlib's level 6 (the usual default) spends most of the time of writing a texture for a
+    // tenth of its size; level 1 writes the liver's two 1024 x 1774 maps in a third of the time.
+    // Options "png.compressionLevel" (0-9) chooses another.
+    if (extension == "png") {
+      spec.attribute("png:compressionLevel", int(options.getDouble("png.compressionLevel", 1)));
+    }
     if (!out->open(name, spec))
       return fail(name, oiioMessage(out->geterror(), "OpenImageIO could not create the file"));
     const bool wrote = out->write_image(oiioType(image.pixelType), image.data.data());

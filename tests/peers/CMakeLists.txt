@@ -15,7 +15,7 @@ endif()
 set(hes_saved_log_level "${CMAKE_MESSAGE_LOG_LEVEL}")
 set(CMAKE_MESSAGE_LOG_LEVEL WARNING)
 find_package(ITK QUIET COMPONENTS ITKCommon ITKIOImageBase ITKIOMeta ITKFastMarching
-             ITKLevelSets ITKThresholding)
+             ITKLevelSets ITKThresholding ITKQuadEdgeMesh ITKQuadEdgeMeshFiltering)
 find_package(VTK QUIET COMPONENTS CommonCore CommonDataModel CommonExecutionModel FiltersCore)
 set(CMAKE_MESSAGE_LOG_LEVEL "${hes_saved_log_level}")
 
@@ -62,4 +62,12 @@ if(ITK_FOUND AND VTK_FOUND)
   # VTK 9.1's vtkSMPTools.h is not valid C++20 (constructors declared with template arguments).
   set_source_files_properties(VtkThreading.cpp PROPERTIES COMPILE_OPTIONS -std=c++17)
   vtk_module_autoinit(TARGETS pipeline_peer_bench MODULES ${VTK_LIBRARIES})
+endif()
+
+if(ITK_FOUND)
+  # Smoothing and decimation against ITK's QuadEdgeMesh filters (issue 4's peers).
+  add_executable(mesh_peer_bench MeshPeerBenchMain.cpp ItkMeshPeers.cpp)
+  target_link_libraries(mesh_peer_bench PRIVATE hes_stage_smooth_objects hes_stage_decimate_objects
+                                                hes_stage_surface_objects hes_peer_itk)
+  target_compile_definitions(mesh_peer_bench PRIVATE HES_PEER_SHARED_DATA="${HES_SHARED_DATA}")
 endif()

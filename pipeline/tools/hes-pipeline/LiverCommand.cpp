@@ -128,7 +128,12 @@ std::variant<nlohmann::json, sg::Diagnostic> compareWithTruth(const sg::Geometry
 int liver(LiverArguments a) {
   auto resolved = resolveSegmentation(a.input, "liver");
   if (auto* bad = std::get_if<std::string>(&resolved)) return fail(*bad);
-  const SegmentationSource input = std::get<SegmentationSource>(resolved);
+  SegmentationSource input = std::get<SegmentationSource>(resolved);
+  if (a.noTruth) input.truth.clear();
+  std::error_code missing;
+  if (!input.truth.empty() && !fs::exists(input.truth, missing)) {
+    return fail(input.truth + ": no such reference mask");  // before the run, not after it
+  }
   auto presetLoaded = loadLiverPreset(a.preset, fs::path());
   if (auto* error = std::get_if<sg::Diagnostic>(&presetLoaded)) return fail(error->format());
   const LiverPreset preset = std::get<LiverPreset>(presetLoaded);

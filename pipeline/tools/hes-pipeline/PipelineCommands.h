@@ -30,7 +30,8 @@ struct LiverArguments {
   SegmentArguments input;  // where the series, seeds and window come from (out/mesh unused)
   std::string out;         // the output folder
   std::string preset = "paper";
-  bool keep = false;  // also every step's output, in OUTDIR/steps/
+  bool keep = false;     // also every step's output, in OUTDIR/steps/
+  bool noTruth = false;  // skip the comparison with the case's reference mask
 };
 
 // Each returns the process exit code; messages go to stderr, listings and results to stdout.

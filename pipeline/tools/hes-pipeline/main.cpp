@@ -83,6 +83,10 @@ int main(int argc, char** argv) {
                     "parameters of the steps: a preset name or a JSON file (default: paper, "
                     "the paper's Table 1)");
   liver->add_flag("--keep", lv.keep, "also write every step's output into OUT/steps/");
+  liver->add_option("--truth", lv.input.truth,
+                    "reference mask (.mha or a DICOM folder): report the model's distance to "
+                    "its surface and both volumes (a case's own is used without this)");
+  liver->add_flag("--no-truth", lv.noTruth, "skip the comparison with the case's reference");
 
   CLI11_PARSE(app, argc, argv);
   if (app.got_subcommand("stages")) return hes::pipeline::listStages();
