@@ -1,10 +1,12 @@
 #!/usr/bin/env bash
-# Issue 3's peer and memory targets, measured in one run on this machine:
+# Issue 3's and 4's peer and memory targets, measured in one run on this machine:
 #  - pipeline_peer_bench: HES's threshold level set against ITK 5.2's (fast marching from the same
 #    seeds, the example's parameters) and HES's surface extraction against VTK 9.1's flying
 #    edges, on the shared cases and a phantom; built only when libinsighttoolkit5-dev and
 #    libvtk9-dev were installed when BUILD_DIR was configured (the peers are never linked into
 #    the product), skipped with a note otherwise;
+#  - mesh_peer_bench: HES's smoothing and squared-edge-length decimation against ITK 5.2's
+#    QuadEdgeMesh filters (25 rounds with Delaunay flips; to 12,000 triangles), needing ITK only;
 #  - the peak resident memory of `hes-pipeline segment` on ircadb-ct-1.17 (target: under 1 GB).
 # Prints figures and met / NOT met; asserts nothing about speed, but fails when a run fails.
 #
@@ -26,13 +28,19 @@ ct=$shared/ircadb-ct-1.17
 # The stage plugins hes-pipeline loads by name, whatever stages the tree has.
 mapfile -t plugins < <(cmake --build "$build_dir" --target help 2>/dev/null |
   grep -o 'hesplugin_[A-Za-z0-9_]*_stage' | sort -u || true)
-have_peers=0
+have_peers=0 have_mesh_peers=0
 if [[ -d $build_dir/tests/peers/CMakeFiles/pipeline_peer_bench.dir ]]; then
   have_peers=1
+fi
+if [[ -d $build_dir/tests/peers/CMakeFiles/mesh_peer_bench.dir ]]; then
+  have_mesh_peers=1
 fi
 targets=(hes-pipeline "${plugins[@]}")
 if [[ $have_peers -eq 1 ]]; then
   targets+=(pipeline_peer_bench)
+fi
+if [[ $have_mesh_peers -eq 1 ]]; then
+  targets+=(mesh_peer_bench)
 fi
 cmake --build "$build_dir" --target "${targets[@]}"
 
@@ -45,6 +53,12 @@ else
   echo
   echo "== Peers skipped: $build_dir was configured without ITK 5.2 and VTK 9.1" \
     "(apt-get install libinsighttoolkit5-dev libvtk9-dev, then configure again)"
+fi
+
+if [[ $have_mesh_peers -eq 1 ]]; then
+  echo
+  echo "== Peers: ITK's SmoothingQuadEdgeMeshFilter and SquaredEdgeLengthDecimation (issue 4)"
+  "$build_dir/bin/mesh_peer_bench" || status=$?
 fi
 
 echo
