@@ -3,7 +3,9 @@
 // relaxation 0.5, Delaunay-conforming flips after every round), HES's edge-length decimation
 // against SquaredEdgeLengthDecimationQuadEdgeMeshFilter (to 12,000 triangles).
 //
-//   mesh_peer_bench [MASK.mha] [--runs N]    (default: the CHAOS expert mask's surface)
+//   mesh_peer_bench [MASK.mha] [--runs N] [--rounds N]
+//     (default: the CHAOS expert mask's surface, 25 rounds; ITK's Delaunay-conforming filter is
+//     so slow on 84,000 triangles that fewer rounds are the practical way to time it)
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -37,10 +39,13 @@ double msSince(std::chrono::steady_clock::time_point start) {
 int main(int argc, char** argv) {
   std::string maskFile = std::string(HES_PEER_SHARED_DATA) + "/chaos-mr-t2spir-1/liver_mask.mha";
   int runs = 3;
+  int rounds = 25;
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
     if (arg == "--runs" && i + 1 < argc) {
       runs = std::max(1, std::atoi(argv[++i]));
+    } else if (arg == "--rounds" && i + 1 < argc) {
+      rounds = std::max(1, std::atoi(argv[++i]));
     } else {
       maskFile = arg;
     }
@@ -58,8 +63,10 @@ int main(int argc, char** argv) {
   const hp::TriMesh input = std::get<sg::ref_ptr<hp::SurfaceMesh>>(extracted)->mesh;
   std::printf("input: %s, marching cubes: %zu triangles, %.1f ml\n", maskFile.c_str(),
               std::size_t(input.n_faces()), hp::enclosedVolumeMl(input));
+  std::fflush(stdout);
 
-  hp::SmoothingOptions smoothing;  // 25 rounds, uniform, relaxation 0.5, flips
+  hp::SmoothingOptions smoothing;  // uniform, relaxation 0.5, flips
+  smoothing.rounds = rounds;
   std::vector<double> hesSmooth, itkSmooth;
   double hesSmoothMl = 0, itkSmoothMl = 0;
   hp::TriMesh smoothed;
@@ -111,8 +118,8 @@ int main(int argc, char** argv) {
   std::printf("\nMedian of %d runs, ms; ratio = ITK / HES.\n", runs);
   std::printf("%-44s %10s %10s %8s\n", "step", "HES ms", "ITK ms", "ratio");
   std::printf("%-44s %10.1f %10.1f %8.1f   volume HES %.1f ml, ITK %.1f ml\n",
-              "smoothing, 25 rounds with Delaunay flips", median(hesSmooth), median(itkSmooth),
-              smoothRatio, hesSmoothMl, itkSmoothMl);
+              ("smoothing, " + std::to_string(rounds) + " rounds with Delaunay flips").c_str(),
+              median(hesSmooth), median(itkSmooth), smoothRatio, hesSmoothMl, itkSmoothMl);
   std::printf("%-44s %10.1f %10.1f %8.1f   triangles HES %zu, ITK %zu\n",
               "squared-edge-length decimation to 12,000", median(hesDecimate), median(itkDecimate),
               decimateRatio, hesFaces, itkFaces);
