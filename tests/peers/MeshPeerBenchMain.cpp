@@ -3,7 +3,7 @@
 // relaxation 0.5, Delaunay-conforming flips after every round), HES's edge-length decimation
 // against SquaredEdgeLengthDecimationQuadEdgeMeshFilter (to 12,000 triangles).
 //
-//   mesh_peer_bench [MASK.mha] [--runs N] [--rounds N]
+//   mesh_peer_bench [MASK.mha] [--runs N] [--rounds N] [--no-itk-smoothing]
 //     (default: the CHAOS expert mask's surface, 25 rounds; ITK's Delaunay-conforming filter is
 //     so slow on 84,000 triangles that fewer rounds are the practical way to time it)
 #include <algorithm>
@@ -40,10 +40,13 @@ int main(int argc, char** argv) {
   std::string maskFile = std::string(HES_PEER_SHARED_DATA) + "/chaos-mr-t2spir-1/liver_mask.mha";
   int runs = 3;
   int rounds = 25;
+  bool itkSmoothing = true;
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
     if (arg == "--runs" && i + 1 < argc) {
       runs = std::max(1, std::atoi(argv[++i]));
+    } else if (arg == "--no-itk-smoothing") {
+      itkSmoothing = false;  // for timing the decimations alone
     } else if (arg == "--rounds" && i + 1 < argc) {
       rounds = std::max(1, std::atoi(argv[++i]));
     } else {
@@ -81,6 +84,7 @@ int main(int argc, char** argv) {
     }
     hesSmoothMl = hp::enclosedVolumeMl(mesh);
     smoothed = mesh;
+    if (!itkSmoothing) continue;
     const auto itk =
         hes_peers::runItkSmoothing(input, unsigned(smoothing.rounds), smoothing.relaxation, true);
     if (!itk.error.empty()) {
