@@ -1,12 +1,13 @@
 # Surface extraction (issue 3, item 6): marching cubes on a label volume, optionally smoothed
 # first; a library that the surface stage wraps.
+find_package(TBB REQUIRED)
 add_library(hes_stage_surface_objects STATIC SurfaceExtraction.cpp MarchingCubes.cpp
                                              MarchingCubesSlab.cpp
                                              MarchingCubesTable.cpp ClosedMeshBuilder.cpp
                                              GaussianSmoothing.cpp)
 set_target_properties(hes_stage_surface_objects PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_include_directories(hes_stage_surface_objects PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(hes_stage_surface_objects PUBLIC pipeline PRIVATE Threads::Threads)
+target_link_libraries(hes_stage_surface_objects PUBLIC pipeline PUBLIC TBB::tbbmalloc PRIVATE TBB::tbb)
 # The inner loops (blur taps, slice scans, the mask to samples) need GCC's full vectoriser, which -O2 leaves cheap.
 set_source_files_properties(GaussianSmoothing.cpp MarchingCubesSlab.cpp SurfaceExtraction.cpp PROPERTIES
                             COMPILE_OPTIONS "$<$<NOT:$<CONFIG:Debug>>:-O3>")

@@ -1,8 +1,9 @@
 #include "MarchingCubes.h"
 
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
 #include <algorithm>
 #include <optional>
-#include <thread>
 
 #include "MarchingCubesSlab.h"
 
@@ -84,19 +85,12 @@ MarchingCubes::MarchingCubes(const VolumeGeometry& geometry, double isoValue)
     : geometry_(geometry), iso_(isoValue) {}
 
 void MarchingCubes::forEachSlab(std::size_t slabs, const std::function<void(std::size_t)>& body) {
-  const std::size_t threads =
-      std::min<std::size_t>(slabs, std::max(1u, std::thread::hardware_concurrency()));
-  std::vector<std::thread> workers;
-  for (std::size_t t = 1; t < threads; ++t) {
-    workers.emplace_back([&, t] {
-      for (std::size_t s = t; s < slabs; s += threads)
-        body(s);
-    });
-  }
-  for (std::size_t s = 0; s < slabs; s += std::max<std::size_t>(threads, 1))
-    body(s);
-  for (auto& w : workers)
-    w.join();
+  // TBB's threads stay up between calls: starting threads of our own costs about 0.1 ms each on
+  // the 2-core VM, a tenth of a small liver's whole extraction.
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, slabs, 1), [&](const auto& range) {
+    for (std::size_t s = range.begin(); s != range.end(); ++s)
+      body(s);
+  });
 }
 
 IndexedTriangles MarchingCubes::extract(const glm::ivec3& lo, const glm::ivec3& size,

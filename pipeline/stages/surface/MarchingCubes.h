@@ -1,5 +1,6 @@
 #pragma once
 
+#include <tbb/scalable_allocator.h>
 #include <array>
 #include <cstddef>
 #include <cstdint>
@@ -8,21 +9,25 @@
 #include <string>
 #include <vector>
 
-#include "pipeline/volume/LargePageAllocator.h"
 #include "pipeline/volume/VolumeGeometry.h"
 
 namespace hes::pipeline {
 
+// TBB's allocator keeps freed blocks per thread for the next extraction: glibc gives them back
+// to the kernel, and on the VM each fresh 4 KiB page then costs about 11 us to fault in again.
+template <class T>
+using McBuffer = std::vector<T, tbb::scalable_allocator<T>>;
+
 // An indexed triangle list: one point per crossed grid edge, shared by every cube around it.
 struct IndexedTriangles {
-  WorkBuffer<glm::dvec3> points;
-  WorkBuffer<std::array<std::uint32_t, 3>> triangles;
+  McBuffer<glm::dvec3> points;
+  McBuffer<std::array<std::uint32_t, 3>> triangles;
 
   // Marching cubes knows which two triangles meet at each edge as it makes them, which spares
   // ClosedMeshBuilder its search. Half-edge 3 t + i runs from corner i of triangle t to corner
   // i + 1; halfedgeIds[3 t + i] is its OpenMesh half-edge (2 e or 2 e + 1 of edge e < edgeCount).
   // Empty when made any other way.
-  WorkBuffer<std::uint32_t> halfedgeIds;
+  McBuffer<std::uint32_t> halfedgeIds;
   std::uint32_t edgeCount = 0;
   // Why the pairing failed, when it did (a bug, never expected): the builder reports it.
   std::string pairingFailure;

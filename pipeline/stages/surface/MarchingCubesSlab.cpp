@@ -157,7 +157,6 @@ void MarchingCubesSlab::cube(int x, int y, int config) {
     if (ids[edge] < 0) ids[edge] = edgeVertex(x, y, edge, v);
     return static_cast<std::uint32_t>(ids[edge]);
   };
-  const std::size_t column = std::size_t(y) * nx_ + x;
   std::uint32_t corner[MarchingCubesTable::kEdges];
   for (std::size_t p = 0; p < polygons.size();) {
     const int n = polygons[p];
@@ -180,8 +179,8 @@ void MarchingCubesSlab::cube(int x, int y, int config) {
       const std::uint32_t last = 3 * (t0 + std::uint32_t(n) - 3);
       // Polygon side i runs from corner i to i + 1, or back when flipped.
       const auto side = [&](std::uint32_t h, int i, int j) {
-        flip_ ? onFace(h, corner[j], corner[i], sharedFace_[edges[i]][edges[j]], column)
-              : onFace(h, corner[i], corner[j], sharedFace_[edges[i]][edges[j]], column);
+        flip_ ? onFace(h, corner[j], corner[i], sharedFace_[edges[i]][edges[j]], x, y)
+              : onFace(h, corner[i], corner[j], sharedFace_[edges[i]][edges[j]], x, y);
       };
       side(flip_ ? 3 * t0 + 2 : 3 * t0 + 0, 0, 1);
       for (int j = 0; j + 2 < n; ++j)
@@ -200,8 +199,8 @@ void MarchingCubesSlab::cube(int x, int y, int config) {
         const std::uint32_t ha = 3 * (t0 + j), hb = 3 * (t0 + (j + 1) % n);
         flip_ ? pair(ha + 1, hb + 0) : pair(ha + 1, hb + 2);
         const int k = (j + 1) % n;
-        flip_ ? onFace(ha + 2, corner[k], corner[j], sharedFace_[edges[j]][edges[k]], column)
-              : onFace(ha + 0, corner[j], corner[k], sharedFace_[edges[j]][edges[k]], column);
+        flip_ ? onFace(ha + 2, corner[k], corner[j], sharedFace_[edges[j]][edges[k]], x, y)
+              : onFace(ha + 0, corner[j], corner[k], sharedFace_[edges[j]][edges[k]], x, y);
       }
     }
   }
@@ -222,23 +221,26 @@ void MarchingCubesSlab::fail(const char* why) {
   if (out_.pairingFailure.empty()) out_.pairingFailure = why;
 }
 
-// Half-edge h lies on face f of the cube at `column`: the neighbour across a -x, -y or -z face
+// Half-edge h lies on face f of cube (x, y): the neighbour across a -x, -y or -z face
 // came first and left the reverse half-edge; a +x, +y or +z face waits for the neighbour.
 void MarchingCubesSlab::onFace(std::uint32_t h, std::uint32_t from, std::uint32_t to, int face,
-                               std::size_t column) {
+                               int x, int y) {
+  // x and y rather than the column index: dividing by the row length for every segment cost a
+  // good part of the pairing.
+  const std::size_t column = std::size_t(y) * std::size_t(nx_) + std::size_t(x);
   FaceSlot* slot = nullptr;
   switch (face) {
     case 0:
-      slot = &xFaces_[column % nx_];
+      slot = &xFaces_[std::size_t(x)];
       break;
     case 1:
-      slot = &xFaces_[column % nx_ + 1];
+      slot = &xFaces_[std::size_t(x) + 1];
       break;
     case 2:
-      slot = &yFaces_[(column / nx_ + 1) % 2 * nx_ + column % nx_];
+      slot = &yFaces_[std::size_t((y + 1) & 1) * std::size_t(nx_) + std::size_t(x)];
       break;
     case 3:
-      slot = &yFaces_[column / nx_ % 2 * nx_ + column % nx_];
+      slot = &yFaces_[std::size_t(y & 1) * std::size_t(nx_) + std::size_t(x)];
       break;
     case 4:
       if (z_ == zBegin_ && zBegin_ > 0) {

@@ -73,7 +73,7 @@ class MarchingCubesSlab {
   void triangle(std::uint32_t a, std::uint32_t b, std::uint32_t c);
   void pair(std::uint32_t a, std::uint32_t b);
   void fail(const char* why);
-  void onFace(std::uint32_t h, std::uint32_t from, std::uint32_t to, int face, std::size_t column);
+  void onFace(std::uint32_t h, std::uint32_t from, std::uint32_t to, int face, int x, int y);
   std::int32_t edgeVertex(int x, int y, int edge, const float* v);
 
   double iso_, iso4_;

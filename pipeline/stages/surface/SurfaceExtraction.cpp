@@ -60,28 +60,27 @@ bool nonZeroBounds(const LabelVolume& mask, glm::ivec3& lo, glm::ivec3& hi,
                    std::vector<std::uint32_t>& rowsPerSlice) {
   const VolumeGeometry& g = mask.geometry;
   rowsPerSlice.assign(std::size_t(g.dims.z), 0);
-  // Two halves of the slices at once: on a CT grid this scan reads tens of megabytes.
+  // Parts of the slices at once: on a CT grid this scan reads tens of megabytes.
   struct Part {
     glm::ivec3 lo, hi;
   };
-  Part parts[2] = {{g.dims, glm::ivec3(-1)}, {g.dims, glm::ivec3(-1)}};
-  MarchingCubes::forEachSlab(2, [&](std::size_t part) {
+  constexpr std::size_t kParts = 8;
+  std::vector<Part> parts(kParts, Part{g.dims, glm::ivec3(-1)});
+  MarchingCubes::forEachSlab(kParts, [&](std::size_t part) {
     Part& p = parts[part];
-    const int kBegin = part == 0 ? 0 : g.dims.z / 2, kEnd = part == 0 ? g.dims.z / 2 : g.dims.z;
+    const int kBegin = int(std::size_t(g.dims.z) * part / kParts);
+    const int kEnd = int(std::size_t(g.dims.z) * (part + 1) / kParts);
     for (int k = kBegin; k < kEnd; ++k) {
       for (int j = 0; j < g.dims.y; ++j) {
         const std::uint8_t* row = mask.voxels.data() + g.index(0, j, k);
         const std::uint8_t* end = row + g.dims.x;
-        const std::uint8_t* first = row;
-        // Most rows are empty: test eight voxels at a time.
-        while (end - first >= 8) {
-          std::uint64_t word;
-          std::memcpy(&word, first, 8);
-          if (word != 0) break;
-          first += 8;
-        }
-        first = std::find_if(first, end, [](std::uint8_t v) { return v != 0; });
-        if (first == end) continue;
+        // Most rows are empty: an OR over the whole row, which the compiler vectorises, finds
+        // them without a branch per voxel.
+        std::uint8_t any = 0;
+        for (int i = 0; i < g.dims.x; ++i)
+          any |= row[i];
+        if (any == 0) continue;
+        const std::uint8_t* first = std::find_if(row, end, [](std::uint8_t v) { return v != 0; });
         const std::uint8_t* last = end - 1;
         while (*last == 0)
           --last;
@@ -91,8 +90,12 @@ bool nonZeroBounds(const LabelVolume& mask, glm::ivec3& lo, glm::ivec3& hi,
       }
     }
   });
-  lo = glm::min(parts[0].lo, parts[1].lo);
-  hi = glm::max(parts[0].hi, parts[1].hi);
+  lo = g.dims;
+  hi = glm::ivec3(-1);
+  for (const Part& p : parts) {
+    lo = glm::min(lo, p.lo);
+    hi = glm::max(hi, p.hi);
+  }
   return hi.x >= 0;
 }
 

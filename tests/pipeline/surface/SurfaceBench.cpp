@@ -1,7 +1,8 @@
 // Times extractSurface on liver-sized masks: a synthetic lobed ellipsoid on the ircadb CT grid
 // (512x512x119, 0.743x0.743x1.6 mm, about 1.9 million voxels) and, when the shared data is there,
 // the real CHAOS MR liver mask (256x256x37) and the ircadb CT liver mask's raw pixels.
-// Usage: surface_bench [repetitions]
+// Usage: surface_bench [repetitions] [only]: `only` keeps the masks whose name holds it (for a
+// profiler run on one of them).
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -72,7 +73,10 @@ sg::ref_ptr<hp::LabelVolume> readIrcadbPixels(const fs::path& folder) {
   return mask;
 }
 
+std::string only;
+
 void bench(const char* name, const hp::LabelVolume& mask, double sigmaMm, int repetitions) {
+  if (!only.empty() && std::string(name).find(only) == std::string::npos) return;
   const auto voxels =
       std::count_if(mask.voxels.begin(), mask.voxels.end(), [](std::uint8_t v) { return v != 0; });
   hp::SurfaceOptions options;
@@ -111,11 +115,14 @@ void bench(const char* name, const hp::LabelVolume& mask, double sigmaMm, int re
 
 int main(int argc, char** argv) {
   const int repetitions = argc > 1 ? std::max(1, std::atoi(argv[1])) : 5;
+  if (argc > 2) only = argv[2];
   const char* shared = std::getenv("HES_SHARED_DATA");
   const fs::path data = shared ? fs::path(shared) : fs::path(HES_BENCH_SHARED_DATA);
-  const auto liver = syntheticLiver();
-  for (const double sigma : {0.0, 0.75, 1.5})
-    bench("synthetic CT liver", *liver, sigma, repetitions);
+  if (only.empty() || std::string("synthetic CT liver").find(only) != std::string::npos) {
+    const auto liver = syntheticLiver();
+    for (const double sigma : {0.0, 0.75, 1.5})
+      bench("synthetic CT liver", *liver, sigma, repetitions);
+  }
   if (const auto chaos = readChaos(data / "chaos-mr-t2spir-1/liver_mask.mha")) {
     for (const double sigma : {0.0, 1.25})
       bench("CHAOS MR liver mask", *chaos, sigma, repetitions);

@@ -57,8 +57,4 @@ struct LargePageAllocator {
 template <class T>
 using VoxelBuffer = std::vector<T, LargePageAllocator<T>>;
 
-// A vector for work arrays of a few hundred kilobytes and up that live for one computation.
-template <class T>
-using WorkBuffer = std::vector<T, LargePageAllocator<T, (std::size_t(256) << 10)>>;
-
 }  // namespace hes::pipeline
