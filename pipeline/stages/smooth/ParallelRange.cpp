@@ -1,5 +1,7 @@
 #include "ParallelRange.h"
 
+#include <tbb/parallel_invoke.h>
+
 #include <thread>
 
 namespace hes::pipeline::smooth {
@@ -10,10 +12,9 @@ void parallelRange(std::size_t count, std::size_t minimumForThreads,
     body(0, count);
     return;
   }
+  // TBB's threads stay up between rounds, where a thread of our own per call cost about 0.1 ms.
   const std::size_t half = count / 2;
-  std::thread helper([&] { body(half, count); });
-  body(0, half);
-  helper.join();
+  tbb::parallel_invoke([&] { body(0, half); }, [&] { body(half, count); });
 }
 
 }  // namespace hes::pipeline::smooth

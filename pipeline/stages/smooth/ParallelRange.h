@@ -5,9 +5,9 @@
 
 namespace hes::pipeline::smooth {
 
-// Calls body(begin, end) on two halves of [0, count), the second half on a helper thread. Below
-// `minimumForThreads` it runs inline: starting a thread (tens of microseconds) would cost more
-// than a small mesh's whole round.
+// Calls body(begin, end) on two halves of [0, count), on TBB's threads. Below
+// `minimumForThreads` it runs inline: handing work to another thread would cost more than a
+// small mesh's whole round.
 void parallelRange(std::size_t count, std::size_t minimumForThreads,
                    const std::function<void(std::size_t, std::size_t)>& body);
 
