@@ -51,13 +51,14 @@ class MarchingCubesSlab {
   std::uint32_t takeLastLayerHalfedge(std::size_t column, std::uint32_t from);
 
  private:
-  // One z slice of samples (padding included) and the per-cube-column data derived from it.
+  // One z slice of samples (padding included) and the per-cube-column data derived from it. In
+  // TBB's allocator like the output: from glibc, a slab's 2 MB of them were fresh pages each run.
   struct Slice {
-    std::vector<float> values;                 // nx * ny samples, borders stay 0
-    std::vector<std::uint8_t> codes;           // per cube column: which of its 4 corners are in
-    std::vector<int> firstCode, lastCode;      // per cube row: span of non-zero codes
-    std::vector<std::uint8_t> rowFull;         // per cube row: every code is 15
-    std::vector<std::int32_t> xEdges, yEdges;  // vertex ids of the slice's crossed edges
+    McBuffer<float> values;                 // nx * ny samples, borders stay 0
+    McBuffer<std::uint8_t> codes;           // per cube column: which of its 4 corners are in
+    McBuffer<int> firstCode, lastCode;      // per cube row: span of non-zero codes
+    McBuffer<std::uint8_t> rowFull;         // per cube row: every code is 15
+    McBuffer<std::int32_t> xEdges, yEdges;  // vertex ids of the slice's crossed edges
   };
   // Boundary edges of a cube's polygons lie on its faces, where the neighbour across the face
   // draws the same segment the other way. A cube leaves its half-edges on its +x, +y and +z
@@ -88,8 +89,8 @@ class MarchingCubesSlab {
   glm::dmat3 axes_{1.0};
   bool flip_ = false;
   Slice slices_[2];
-  std::vector<std::int32_t> zEdges_;
-  std::vector<FaceSlot> xFaces_, yFaces_, zFaces_[2];
+  McBuffer<std::int32_t> zEdges_;
+  McBuffer<FaceSlot> xFaces_, yFaces_, zFaces_[2];
   int z_ = 0;
   std::int32_t layerStart_ = 0, previousLayerStart_ = 0;
   Slice* lo_ = nullptr;
