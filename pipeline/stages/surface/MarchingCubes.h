@@ -1,6 +1,5 @@
 #pragma once
 
-#include <tbb/scalable_allocator.h>
 #include <array>
 #include <cstddef>
 #include <cstdint>
@@ -9,14 +8,10 @@
 #include <string>
 #include <vector>
 
+#include "CachedPageAllocator.h"
 #include "pipeline/volume/VolumeGeometry.h"
 
 namespace hes::pipeline {
-
-// TBB's allocator keeps freed blocks per thread for the next extraction: glibc gives them back
-// to the kernel, and on the VM each fresh 4 KiB page then costs about 11 us to fault in again.
-template <class T>
-using McBuffer = std::vector<T, tbb::scalable_allocator<T>>;
 
 // An indexed triangle list: one point per crossed grid edge, shared by every cube around it.
 struct IndexedTriangles {

@@ -52,7 +52,8 @@ class MarchingCubesSlab {
 
  private:
   // One z slice of samples (padding included) and the per-cube-column data derived from it. In
-  // TBB's allocator like the output: from glibc, a slab's 2 MB of them were fresh pages each run.
+  // the cached allocator like the output: from glibc, a slab's 2 MB of them were fresh pages
+  // each run.
   struct Slice {
     McBuffer<float> values;                 // nx * ny samples, borders stay 0
     McBuffer<std::uint8_t> codes;           // per cube column: which of its 4 corners are in
