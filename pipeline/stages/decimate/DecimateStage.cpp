@@ -1,5 +1,8 @@
 // The decimate stage: edge-collapse decimation of a closed surface to an exact triangle count.
+#include <chrono>
+
 #include "EdgeCollapseDecimation.h"
+#include "TriangleRelaxation.h"
 #include "pipeline/stage/Parameters.h"
 #include "pipeline/stage/Stage.h"
 #include "sg/io/Plugin.h"
@@ -23,7 +26,12 @@ class DecimateStage : public Stage {
             {"method", ParameterType::String, "edge-length",
              "edge-length: shortest edge first, merged at its midpoint (the paper's, as ITK's "
              "SquaredEdgeLengthDecimation); quadric: least Garland-Heckbert quadric error first, "
-             "merged where that error is least (keeps the shape closer)"}};
+             "merged where that error is least (keeps the shape closer)"},
+            {"relax", ParameterType::Int, "0",
+             "rounds of relaxation after decimation toward equilateral triangles: edge flips "
+             "toward valence 6 and tangential smoothing, every vertex put back on the input "
+             "surface; same count, no fold (0: none; the paper preset gives the LPM 8, since its "
+             "triangles' shapes set the texture stretch)"}};
   }
   StageResult run(const StageInputs& inputs, const ParameterValues& values,
                   ProgressSink& progress) override {
@@ -52,6 +60,14 @@ class DecimateStage : public Stage {
             "parameter 'method' must be 'edge-length' or 'quadric', not '" + methodText + "'");
         return result;
       }
+      const std::string relaxText = valueOf(values, "relax", "0");
+      const auto relax = parseInt(relaxText);
+      if (!relax || *relax < 0 || *relax > 1000) {
+        result.error = sg::Diagnostic::inFile(
+            "decimate",
+            "parameter 'relax' must be a whole number from 0 to 1000, not '" + relaxText + "'");
+        return result;
+      }
       options.targetTriangles = std::size_t(*triangles);
       options.method = *method;
       options.progress = [&progress](double f) { progress.progress(f); };
@@ -70,6 +86,26 @@ class DecimateStage : public Stage {
                        {"collapses", double(report.collapses)},
                        {"rejected_collapses", double(report.rejectedCollapses)},
                        {"volume_change_percent", report.volumeChangePercent()}};
+      if (*relax > 0) {
+        RelaxationOptions relaxOptions;
+        relaxOptions.rounds = int(*relax);
+        const auto start = std::chrono::steady_clock::now();
+        auto relaxed = TriangleRelaxation(relaxOptions).run(output->mesh, input->mesh);
+        const std::chrono::duration<double, std::milli> took =
+            std::chrono::steady_clock::now() - start;
+        if (auto* error = std::get_if<sg::Diagnostic>(&relaxed)) {
+          result.error = *error;
+          return result;
+        }
+        const auto& r = std::get<RelaxationReport>(relaxed);
+        result.counts.insert(result.counts.end(),
+                             {{"relax_flips", double(r.flips)},
+                              {"relax_min_angle_before", r.minAngleBefore},
+                              {"relax_min_angle_after", r.minAngleAfter},
+                              {"relax_max_distance_mm", r.maxDistance},
+                              {"relax_volume_change_percent", r.volumeChangePercent()},
+                              {"relax_ms", took.count()}});
+      }
       result.output = output;
     } catch (const std::exception& e) {
       result.error = sg::Diagnostic::inFile("decimate", e.what());

@@ -8,6 +8,7 @@
 
 #include "CollapseQueue.h"
 #include "Quadric.h"
+#include "pipeline/mesh/SurfaceDistance.h"
 
 namespace hes::pipeline {
 
@@ -32,20 +33,6 @@ constexpr double kRegionCos2 = 0.3 * 0.3;
 
 sg::Diagnostic error(const std::string& message) {
   return sg::Diagnostic::inFile(kFile, message);
-}
-
-// Signed volume about `centre` (positive for outward triangles); about a point near the mesh so
-// that patient coordinates far from the origin cost no precision.
-double enclosedVolume(const TriMesh& mesh, const Point& centre) {
-  double volume = 0.0;
-  for (auto f : mesh.faces()) {
-    auto h = mesh.halfedge_handle(f);
-    const Point a = mesh.point(mesh.from_vertex_handle(h)) - centre;
-    const Point b = mesh.point(mesh.to_vertex_handle(h)) - centre;
-    const Point c = mesh.point(mesh.to_vertex_handle(mesh.next_halfedge_handle(h))) - centre;
-    volume += OpenMesh::dot(a, OpenMesh::cross(b, c));
-  }
-  return volume / 6.0;
 }
 
 std::optional<sg::Diagnostic> checkInput(const TriMesh& mesh, std::size_t target) {
@@ -313,10 +300,10 @@ std::variant<DecimationReport, sg::Diagnostic> EdgeCollapseDecimation::run(TriMe
   std::optional<sg::Diagnostic> failed;
   {
     Decimation decimation(mesh, options_);
-    report.volumeIn = enclosedVolume(mesh, decimation.centre());
+    report.volumeIn = enclosedVolumeMm3(mesh, decimation.centre());
     failed = decimation.run(report);
     mesh.garbage_collection();
-    report.volumeOut = enclosedVolume(mesh, decimation.centre());
+    report.volumeOut = enclosedVolumeMm3(mesh, decimation.centre());
   }
   refreshNormals(mesh);
   if (options_.progress) options_.progress(1.0);

@@ -1,5 +1,6 @@
 hes_add_test(decimate_tests SOURCES EdgeCollapseDecimationTest.cpp DecimateStageTest.cpp
-                                    DecimateTestMeshes.cpp ../surface/TestShapes.cpp
+                                    TriangleRelaxationTest.cpp DecimateTestMeshes.cpp
+                                    ../surface/TestShapes.cpp
              LIBRARIES hes_stage_decimate_objects hes_stage_surface_objects)
 target_include_directories(decimate_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../surface)
 # DecimateStageTest loads the plugin from the build tree.

@@ -59,13 +59,16 @@ TEST(DecimateStage, DeclaresItsParametersWithDefaultsAndHelp) {
   EXPECT_EQ(stage->inputs(), std::vector<hp::DataType>{hp::DataType::SurfaceMesh});
   EXPECT_EQ(stage->output(), hp::DataType::SurfaceMesh);
   const auto specs = stage->parameters();
-  ASSERT_EQ(specs.size(), 2u);
+  ASSERT_EQ(specs.size(), 3u);
   EXPECT_EQ(specs[0].name, "triangles");
   EXPECT_EQ(specs[0].type, hp::ParameterType::Int);
   EXPECT_EQ(specs[0].defaultText, "12000");
   EXPECT_EQ(specs[1].name, "method");
   EXPECT_EQ(specs[1].type, hp::ParameterType::String);
   EXPECT_EQ(specs[1].defaultText, "edge-length");
+  EXPECT_EQ(specs[2].name, "relax");
+  EXPECT_EQ(specs[2].type, hp::ParameterType::Int);
+  EXPECT_EQ(specs[2].defaultText, "0") << "the HPM and the paper's method stay unrelaxed";
   for (const auto& spec : specs)
     EXPECT_GT(spec.help.size(), 20u) << spec.name;
   EXPECT_NE(specs[1].help.find("quadric"), std::string::npos);
@@ -102,6 +105,30 @@ TEST(DecimateStage, DecimatesACopyAndReportsItsCounts) {
   }
 }
 
+TEST(DecimateStage, RelaxesOnRequestAndReportsIt) {
+  auto stage = decimateStage();
+  ASSERT_TRUE(stage);
+  const auto input = sphere();
+  ASSERT_TRUE(input);
+  Quiet quiet;
+  auto plain = stage->run({input}, {{"triangles", "300"}}, quiet);
+  ASSERT_TRUE(plain.ok()) << plain.error->format();
+  for (const auto& [key, value] : plain.counts)
+    EXPECT_EQ(key.find("relax"), std::string::npos) << key;
+  auto relaxed = stage->run({input}, {{"triangles", "300"}, {"relax", "6"}}, quiet);
+  ASSERT_TRUE(relaxed.ok()) << relaxed.error->format();
+  const auto* mesh = dynamic_cast<const hp::SurfaceMesh*>(relaxed.output.get());
+  ASSERT_NE(mesh, nullptr);
+  EXPECT_EQ(mesh->mesh.n_faces(), 300u);
+  EXPECT_EQ(hes_test::measure(mesh->mesh).boundaryEdges, 0u);
+  EXPECT_EQ(count(relaxed, "triangles_out"), 300.0);
+  EXPECT_GT(count(relaxed, "relax_min_angle_after"), count(relaxed, "relax_min_angle_before"));
+  EXPECT_GE(count(relaxed, "relax_flips"), 0.0);
+  EXPECT_LT(count(relaxed, "relax_max_distance_mm"), 1e-6);
+  EXPECT_GT(count(relaxed, "relax_ms"), 0.0);
+  EXPECT_GT(count(relaxed, "relax_volume_change_percent"), 0.0) << "back onto the sphere";
+}
+
 TEST(DecimateStage, RunsInAChainWithItsDefaults) {
   auto stage = decimateStage();
   ASSERT_TRUE(stage);
@@ -135,6 +162,10 @@ TEST(DecimateStage, RefusesBadParametersAndInputsByName) {
   EXPECT_NE(message.find("parameter 'method' must be 'edge-length' or 'quadric', not 'garland'"),
             std::string::npos)
       << message;
+  message = refusal(*stage, object, {{"triangles", "750"}, {"relax", "-1"}});
+  EXPECT_NE(message.find("parameter 'relax'"), std::string::npos) << message;
+  message = refusal(*stage, object, {{"triangles", "750"}, {"relax", "many"}});
+  EXPECT_NE(message.find("'many'"), std::string::npos) << message;
   message = refusal(*stage, hp::LabelVolume::create(hp::VolumeGeometry{}, std::uint8_t(0)),
                     {{"triangles", "750"}, {"method", "quadric"}});
   EXPECT_NE(message.find("needs one SurfaceMesh"), std::string::npos) << message;

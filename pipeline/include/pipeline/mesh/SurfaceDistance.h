@@ -18,7 +18,10 @@ SurfaceDistance surfaceDistance(const TriMesh& from, const TriMesh& to);
 // The same from a scene graph geometry's triangles (a textured mesh whose vertices are split).
 SurfaceDistance surfaceDistance(const sg::Geometry& from, const TriMesh& to);
 
-// The volume a closed, outward-facing mesh encloses, in ml.
+// The volume a closed, outward-facing mesh encloses, in mm^3, summed about `centre`: a point near
+// the mesh, so that patient coordinates far from the origin cost no precision.
+double enclosedVolumeMm3(const TriMesh& mesh, const TriMesh::Point& centre);
+// The same in ml, about the mesh's first vertex.
 double enclosedVolumeMl(const TriMesh& mesh);
 
 }  // namespace hes::pipeline
