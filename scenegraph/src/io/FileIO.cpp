@@ -31,16 +31,10 @@ std::variant<std::string, Diagnostic> readFileBytes(const std::filesystem::path&
 
 std::filesystem::path temporarySibling(const std::filesystem::path& file) {
   static std::atomic<unsigned> counter{0};
-  // Appended piece by piece: GCC 12 at -O3 takes "." + std::string for overlapping copies
-  // (a false -Wrestrict, which -Werror makes a failed Release build).
-  std::string name = ".";
-  name += file.stem().string();
-  name += ".tmp-";
-  name += std::to_string(::getpid());
-  name += '-';
-  name += std::to_string(counter.fetch_add(1));
-  name += file.extension().string();
-  return file.parent_path() / name;
+  std::filesystem::path tmp = file.parent_path();
+  tmp /= "." + file.stem().string() + ".tmp-" + std::to_string(::getpid()) + "-" +
+         std::to_string(counter.fetch_add(1)) + file.extension().string();
+  return tmp;
 }
 
 }  // namespace sg
