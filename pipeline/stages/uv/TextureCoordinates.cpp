@@ -1,6 +1,7 @@
 #include "TextureCoordinates.h"
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <optional>
@@ -106,6 +107,53 @@ Choice chooseTriangle(const LowPolyTriangles& lpm, TriangleGrid& grid, const glm
   return choice;
 }
 
+// A fine triangle standing nearly on edge to its coarse triangle projects onto a sliver of the
+// tile: a texel or two smeared across it, a solid colour. Such a face gets an undistorted copy of
+// its own instead, turned about its centroid into the coarse triangle's plane and projected there;
+// its edges become seams, which are less visible than the smear. True when it did that.
+bool flattenCollapsedFace(const LowPolyTriangles& lpm, std::uint32_t t,
+                          const std::array<glm::dvec3, 3>& p, glm::dvec2* uv) {
+  // Below this fraction of its undistorted area the face shows a smear (a stretch of about 50).
+  constexpr double kCollapsed = 0.02;
+  const glm::uvec3& c = lpm.triangles[t];
+  const double coarseArea = 0.5 * glm::length(glm::cross(lpm.points[c.y] - lpm.points[c.x],
+                                                         lpm.points[c.z] - lpm.points[c.x]));
+  const glm::dvec3 cross = glm::cross(p[1] - p[0], p[2] - p[0]);
+  const double fineArea = 0.5 * glm::length(cross);
+  const auto area2d = [](const glm::dvec2& a, const glm::dvec2& b, const glm::dvec2& d) {
+    return 0.5 * std::abs((b.x - a.x) * (d.y - a.y) - (b.y - a.y) * (d.x - a.x));
+  };
+  const auto& tile = TextureTile::kCornersUv;
+  const double expected = fineArea * area2d(tile[0], tile[1], tile[2]) / coarseArea;
+  const double actual = area2d(uv[0], uv[1], uv[2]);
+  if (!(coarseArea > 0.0) || !(fineArea > 0.0) || !std::isfinite(actual) ||
+      actual >= kCollapsed * expected) {
+    return false;
+  }
+  // Rodrigues' rotation taking the face's normal onto the coarse one, about the centroid.
+  const glm::dvec3 from = cross / (2.0 * fineArea), to = lpm.normals[t];
+  glm::dvec3 axis = glm::cross(from, to);
+  const double sine = glm::length(axis), cosine = glm::dot(from, to);
+  if (sine > 1e-12) {
+    axis /= sine;
+  } else {
+    // Parallel already, or facing the other way: any axis in the face's plane turns it over.
+    axis = glm::normalize(p[1] - p[0]);
+  }
+  const glm::dvec3 centroid = (p[0] + p[1] + p[2]) / 3.0;
+  for (int k = 0; k < 3; ++k) {
+    const glm::dvec3 v = p[k] - centroid;
+    const glm::dvec3 turned =
+        sine > 1e-12 || cosine < 0.0
+            ? v * cosine + glm::cross(axis, v) * sine + axis * glm::dot(axis, v) * (1.0 - cosine)
+            : v;
+    const RayHit hit = lpm.cast(t, centroid + turned, 0.0);
+    if (!hit.ok) return false;
+    uv[k] = LowPolyTriangles::uvOf(hit);
+  }
+  return true;
+}
+
 void raysMethod(const LowPolyTriangles& lpm, TriangleGrid& grid, const FinePoints& fine,
                 double offset, bool unfold, std::vector<glm::dvec2>& cornerUv, UvReport& report) {
   // Each vertex's own texel: tile-space point on the coarse triangle its ray hits.
@@ -151,6 +199,12 @@ void raysMethod(const LowPolyTriangles& lpm, TriangleGrid& grid, const FinePoint
         }
       }
       cornerUv[3 * f + std::size_t(k)] = uv;
+    }
+    if (choice.triangle >= 0 &&
+        flattenCollapsedFace(lpm, std::uint32_t(choice.triangle),
+                             {fine.points[c.x], fine.points[c.y], fine.points[c.z]},
+                             cornerUv.data() + 3 * f)) {
+      ++report.flattenedFaces;
     }
   }
 }

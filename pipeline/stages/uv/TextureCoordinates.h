@@ -45,6 +45,9 @@ struct UvReport {
   // Rays with unfoldCorners: corners whose vertex lies over a coarse triangle too far from the
   // face's to relate their tiles (they share no vertex), projected onto the face's plane instead.
   std::size_t projectedCorners = 0;
+  // Fine faces that stood nearly on edge to their coarse triangle and would have shown a smear
+  // of one colour: each was laid flat into the coarse plane on its own (its edges become seams).
+  std::size_t flattenedFaces = 0;
   // Per fine face, the coarse triangle its corners came from; -1 where they came from several.
   std::vector<std::int32_t> faceTriangle;
   double ms = 0.0;

@@ -90,6 +90,7 @@ class UvStage : public Stage {
                        {"offset_mm", report.offsetMm},
                        // Vertices whose corners differ: a renderer needs one copy per UV.
                        {"uv_split_vertices", double(report.splitVertices)},
+                       {"flattened_faces", double(report.flattenedFaces)},
                        {"ms", report.ms}};
       if (metrics.missing > 0)
         result.warnings.push_back(sg::Diagnostic::inFile(

@@ -1,6 +1,6 @@
-hes_add_test(surface_tests SOURCES SurfaceExtractionTest.cpp MarchingCubesTest.cpp
+hes_add_test(surface_tests SOURCES SurfaceExtractionTest.cpp
                                    MarchingCubesTableTest.cpp GaussianSmoothingTest.cpp
-                                   ClosedMeshBuilderTest.cpp MarchingCubesSlabsTest.cpp
+                                   FlyingEdgesTest.cpp
                                    TestShapes.cpp
              LIBRARIES hes_stage_surface_objects)
 
