@@ -33,6 +33,9 @@ class LevelSetStage : public Stage {
          "opening of the initial front: cuts bridges to neighbours thinner than twice this"},
         {"initial_radius_mm", ParameterType::Double, text(d.initialRadiusMm),
          "spheres around the seeds always inside the initial front"},
+        {"neck_ratio", ParameterType::Double, text(d.neckRatio),
+         "split the opening's core where parts meet at a depth below this fraction of the "
+         "shallower part's deepest point (0: off)"},
         {"refine_window", ParameterType::String, "auto",
          "auto|on|off: raise lower to the organ's median - lower_spreads robust spreads (auto: "
          "MR yes, CT no)"},
@@ -81,6 +84,7 @@ class LevelSetStage : public Stage {
       number("ramp_fraction", p.rampFraction);
       number("opening_radius_mm", p.openingRadiusMm);
       number("initial_radius_mm", p.initialRadiusMm);
+      number("neck_ratio", p.neckRatio);
       number("propagation_weight", p.propagationWeight);
       number("curvature_weight", p.curvatureWeight);
       number("lower_spreads", p.lowerSpreads);

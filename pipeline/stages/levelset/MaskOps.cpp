@@ -1,5 +1,7 @@
 #include "MaskOps.h"
 
+#include <algorithm>
+
 namespace hes::pipeline::levelset {
 namespace {
 
@@ -120,6 +122,70 @@ void fillHolesPerSlice(VoxelBuffer<std::uint8_t>& mask, glm::ivec3 dims) {
   }
   for (auto& v : mask)
     v = v == 2 ? 0 : 1;
+}
+
+std::size_t splitAtNecks(VoxelBuffer<std::uint8_t>& core, const VoxelBuffer<float>& squaredDepth,
+                         glm::ivec3 d, double ratio) {
+  Queue order;
+  for (std::size_t q = 0; q < core.size(); ++q)
+    if (core[q]) order.push_back(std::uint32_t(q));
+  std::sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) {
+    return squaredDepth[a] > squaredDepth[b] || (squaredDepth[a] == squaredDepth[b] && a < b);
+  });
+  // Union-find over the flooded voxels. A root is the deepest voxel of its part (parts merge
+  // into the one with the deeper root), so its depth is the part's peak. 32-bit links halve the
+  // memory on a CT volume; the two largest values mark voxels not yet flooded and voxels cut.
+  constexpr std::uint32_t kDry = 0xFFFFFFFFu, kCut = 0xFFFFFFFEu;
+  if (core.size() >= kCut) return 0;
+  Queue parent(core.size(), kDry);
+  const auto find = [&](std::uint32_t x) {
+    while (parent[x] != x) {
+      parent[x] = parent[parent[x]];
+      x = parent[x];
+    }
+    return x;
+  };
+  const float r2 = float(ratio * ratio);  // compare squared depths
+  const std::size_t sy = std::size_t(d.x), sz = sy * std::size_t(d.y);
+  std::size_t removed = 0;
+  for (std::uint32_t q : order) {
+    const int i = int(q % sy), j = int(q / sy % std::size_t(d.y)), k = int(q / sz);
+    std::uint32_t roots[6];
+    int count = 0;
+    const auto look = [&](bool inside, std::size_t n) {
+      if (!inside || parent[n] >= kCut) return;
+      const std::uint32_t r = find(std::uint32_t(n));
+      for (int t = 0; t < count; ++t)
+        if (roots[t] == r) return;
+      roots[count++] = r;
+    };
+    look(i > 0, q - 1);
+    look(i + 1 < d.x, q + 1);
+    look(j > 0, q - sy);
+    look(j + 1 < d.y, q + sy);
+    look(k > 0, q - sz);
+    look(k + 1 < d.z, q + sz);
+    if (count == 0) {
+      parent[q] = q;  // a new peak
+      continue;
+    }
+    for (int t = 1; t < count; ++t)
+      if (squaredDepth[roots[t]] > squaredDepth[roots[0]]) std::swap(roots[0], roots[t]);
+    bool cut = false;
+    for (int t = 1; t < count; ++t) {
+      // roots[0] is the deepest, so roots[t] holds the shallower peak of the two.
+      if (squaredDepth[q] < r2 * squaredDepth[roots[t]])
+        cut = true;
+      else
+        parent[roots[t]] = roots[0];
+    }
+    parent[q] = cut ? kCut : roots[0];
+    if (cut) {
+      core[q] = 0;
+      ++removed;
+    }
+  }
+  return removed;
 }
 
 }  // namespace hes::pipeline::levelset

@@ -267,6 +267,8 @@ std::optional<sg::Diagnostic> validate(const ImageVolume& image, const LevelSetP
   if (p.maxIterations < 0 || p.reinitInterval < 1 || p.propagationWeight < 0 ||
       p.curvatureWeight < 0 || p.openingRadiusMm < 0 || p.initialRadiusMm < 0 || p.lowerSpreads < 0)
     return sg::Diagnostic::inFile(file, "negative weight, radius or iteration count");
+  if (!(p.neckRatio >= 0.0 && p.neckRatio < 1.0))
+    return sg::Diagnostic::inFile(file, "neck ratio must lie in [0, 1)");
   return std::nullopt;
 }
 
@@ -348,6 +350,7 @@ std::variant<sg::ref_ptr<LabelVolume>, sg::Diagnostic> segmentThresholdLevelSet(
     Mask core(mask.size());
     for (std::size_t q = 0; q < core.size(); ++q)
       core[q] = toOutside[q] > r2 ? 1 : 0;
+    if (p.neckRatio > 0) levelset::splitAtNecks(core, toOutside, roi.dims, p.neckRatio);
     // A seed near the organ's edge is not in the core: start from the deepest voxel nearby.
     std::vector<glm::ivec3> coreSeeds;
     glm::ivec3 reach = glm::ivec3(glm::ceil(glm::dvec3(2.0 * p.openingRadiusMm) / h));

@@ -30,6 +30,13 @@ struct LevelSetParameters {
   double openingRadiusMm = 10.0;
   // Radius of the spheres around the seeds that are always part of the initial front.
   double initialRadiusMm = 3.0;
+  // Splitting the opening's eroded core at thin necks (0: off): where two parts of the core meet
+  // at a depth below neckRatio times the shallower part's deepest point, they stay apart, so a
+  // neighbour as thick as the organ that touches it across a broad but shallow contact (the heart
+  // on the left lobe's tip across a 7.7 mm slice) leaves the front, and the organ's statistics.
+  // 0.73 is the middle of the ratios that cut the heart off chaos-mr-t2spir-1 (0.70 to 0.77);
+  // the phantom is unchanged up to 0.78 and the CT case gains from 0.72 on.
+  double neckRatio = 0.73;
   // Refining the lower threshold from the organ's own statistics: median - lowerSpreads x the
   // robust spread of the smoothed image over the opened initial front's core, where that is above
   // `lower`. Auto: for MR (uncalibrated signal), not for CT (Hounsfield units).

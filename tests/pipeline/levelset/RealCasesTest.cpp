@@ -36,13 +36,13 @@ double segmentCase(const std::string& name) {
   return d;
 }
 
-// Issue 3's target (reached: 0.909; 0.865 before the MR window refinement, which cuts the
-// darker neighbours the case's window lets in).
+// Issue 3's target (reached: 0.924; 0.909 without the neck split, 0.865 before the MR window
+// refinement, which cuts the darker neighbours the case's window lets in).
 TEST(ThresholdLevelSetRealCases, DiceOnChaosAtLeast090) {
   EXPECT_GE(segmentCase("chaos-mr-t2spir-1"), 0.90);
 }
 
-// Issue 3's target, reached (0.917; CT windows are not refined).
+// Issue 3's target, reached (0.9145, 0.917 without the neck split; CT windows are not refined).
 TEST(ThresholdLevelSetRealCases, DiceOnIrcadAtLeast090) {
   EXPECT_GE(segmentCase("ircadb-ct-1.17"), 0.90);
 }
