@@ -1,1 +1,3 @@
+add_subdirectory(render)
 add_subdirectory(hes-conv)
+add_subdirectory(hes-view)

@@ -1,0 +1,291 @@
+// Image tests of the renderer: measured properties of offscreen frames (Mesa llvmpipe through
+// EGL surfaceless), never golden pixels. HES_TEST_IMAGE_DIR=/some/folder keeps the frames.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <glm/gtc/matrix_transform.hpp>
+#include <numbers>
+
+#include "ImageMeasures.h"
+#include "OffscreenFixture.h"
+#include "TestShapes.h"
+#include "sg/nodes/Group.h"
+#include "sg/nodes/Switch.h"
+#include "sg/nodes/Transform.h"
+#include "sg/visitors/ComputeBoundsVisitor.h"
+
+namespace {
+
+using hes_test::ImageMeasures;
+const glm::ivec3 kBlack(0, 0, 0);
+
+class RendererImage : public hes_test::OffscreenFixture {};
+
+// The share of a square frame a sphere of `radius` at the origin covers from `camera`.
+double projectedSphereShare(double radius, const hes::render::ViewCamera& camera) {
+  const double distance = glm::length(camera.eye());
+  const double angular = std::asin(radius / distance);
+  const double ndc = std::tan(angular) / std::tan(glm::radians(camera.fovyDegrees) * 0.5);
+  return std::numbers::pi * ndc * ndc / 4.0;
+}
+
+TEST_F(RendererImage, LitSphereCoversItsProjectedBound) {
+  auto sphere = hes_test::makeSphere(1.0, 96, 48);
+  const auto camera = homeCamera(*sphere);
+  auto image = render(*sphere, camera);
+  keep(*image, "lit_sphere");
+  const ImageMeasures m = ImageMeasures::of(*image, kBlack);
+  const double expected = projectedSphereShare(1.0, camera);
+  EXPECT_NEAR(m.coverage, expected, 0.05 * expected);
+  EXPECT_NEAR(m.centroid.x, kSize / 2.0, 1.0);
+  EXPECT_NEAR(m.centroid.y, kSize / 2.0, 1.0);
+  // Lit by a headlight: bright in the middle, dark at the rim.
+  const auto* middle = image->pixel<std::uint8_t>(kSize / 2, kSize / 2);
+  EXPECT_GT(middle[0], 230);
+  EXPECT_GT(m.luminanceStdDev, 20.0);
+  EXPECT_EQ(renderer->lastFrame().triangles, 96u * 48u * 2u);
+}
+
+TEST_F(RendererImage, TextureShowsAsColourVarianceInsideTheModel) {
+  auto plain = hes_test::makeSquare(1.0);
+  auto textured = hes_test::makeSquare(1.0);
+  textured->getOrCreateStateSet().textures[0].image = hes_test::makeChecker(64, 8);
+  const auto camera = homeCamera(*plain);
+  auto plainImage = render(*plain, camera);
+  auto texturedImage = render(*textured, camera);
+  keep(*texturedImage, "textured_square");
+  const ImageMeasures p = ImageMeasures::of(*plainImage, kBlack);
+  // Black checker cells are background-coloured, so measure against another colour.
+  const ImageMeasures t = ImageMeasures::of(*texturedImage, glm::ivec3(1000));
+  EXPECT_GT(p.coverage, 0.2);
+  EXPECT_LT(p.luminanceStdDev, 5.0) << "a flat square facing the headlight is uniform";
+  EXPECT_GT(t.luminanceStdDev, 60.0) << "the checkerboard must show";
+}
+
+TEST_F(RendererImage, TextureTopRowShowsAtTheTop) {
+  // Red on the picture's top half, green on its bottom: t = 0 is the bottom, as in OSG.
+  auto image = sg::Image::create(4, 4, 3, sg::PixelType::UInt8);
+  for (int y = 0; y < 4; ++y)
+    for (int x = 0; x < 4; ++x)
+      image->pixel<std::uint8_t>(x, y)[y < 2 ? 0 : 1] = 255;
+  auto square = hes_test::makeSquare(1.0);
+  sg::Texture& texture = square->getOrCreateStateSet().textures[0];
+  texture.image = image;
+  texture.minFilter = texture.magFilter = sg::Filter::Nearest;
+  auto frame = render(*square, homeCamera(*square));
+  const auto* top = frame->pixel<std::uint8_t>(kSize / 2, kSize / 2 - kSize / 6);
+  const auto* bottom = frame->pixel<std::uint8_t>(kSize / 2, kSize / 2 + kSize / 6);
+  EXPECT_GT(top[0], 200);
+  EXPECT_LT(top[1], 20);
+  EXPECT_GT(bottom[1], 200);
+  EXPECT_LT(bottom[0], 20);
+}
+
+TEST_F(RendererImage, GeometryWithoutNormalsIsStillShaded) {
+  auto sphere = hes_test::makeSphere(1.0);
+  sphere->normals.clear();
+  sphere->dirty();
+  auto image = render(*sphere, homeCamera(*sphere));
+  keep(*image, "sphere_without_normals");
+  const ImageMeasures m = ImageMeasures::of(*image, kBlack);
+  EXPECT_GT(m.coverage, 0.2);
+  EXPECT_GT(m.luminanceStdDev, 20.0) << "face normals from derivatives light it";
+}
+
+TEST_F(RendererImage, SwitchedOffChildAndMaskedNodeAreHidden) {
+  auto sw = sg::Switch::create();
+  sw->addChild(hes_test::makeSphere(1.0), true);
+  const auto camera = homeCamera(*sw);
+  EXPECT_GT(ImageMeasures::of(*render(*sw, camera), kBlack).coverage, 0.1);
+  sw->setAllChildren(false);
+  EXPECT_EQ(ImageMeasures::of(*render(*sw, camera), kBlack).coverage, 0.0);
+  sw->setAllChildren(true);
+  sw->nodeMask = 0;
+  EXPECT_EQ(ImageMeasures::of(*render(*sw, camera), kBlack).coverage, 0.0);
+}
+
+TEST_F(RendererImage, TransformMovesTheModelTheWayItShould) {
+  auto transform = sg::Transform::create();
+  transform->addChild(hes_test::makeSphere(0.5));
+  auto root = sg::Group::create();
+  root->addChild(transform);
+  // A camera that frames a larger region, fixed while the model moves.
+  auto frame = hes_test::makeSphere(2.0);
+  const auto camera = homeCamera(*frame);
+  const ImageMeasures still = ImageMeasures::of(*render(*root, camera), kBlack);
+  transform->matrix = glm::translate(glm::dmat4(1.0), glm::dvec3(1.0, 0.0, 0.0));
+  auto rightImage = render(*root, camera);
+  keep(*rightImage, "moved_right");
+  const ImageMeasures right = ImageMeasures::of(*rightImage, kBlack);
+  transform->matrix = glm::translate(glm::dmat4(1.0), glm::dvec3(0.0, 0.0, 1.0));
+  const ImageMeasures up = ImageMeasures::of(*render(*root, camera), kBlack);
+
+  // The home view looks along +y with +z up, so +x is to the right and +z is up the image.
+  const double distance = glm::length(camera.eye());
+  const double pixelsPerUnit =
+      kSize / 2.0 / (distance * std::tan(glm::radians(camera.fovyDegrees) * 0.5));
+  EXPECT_NEAR(right.centroid.x - still.centroid.x, pixelsPerUnit, 0.1 * pixelsPerUnit);
+  EXPECT_NEAR(right.centroid.y, still.centroid.y, 1.0);
+  EXPECT_NEAR(still.centroid.y - up.centroid.y, pixelsPerUnit, 0.1 * pixelsPerUnit);
+  EXPECT_NEAR(up.coverage, still.coverage, 0.1 * still.coverage);
+}
+
+TEST_F(RendererImage, DirtiedGeometryIsUploadedAgain) {
+  auto sphere = hes_test::makeSphere(1.0);
+  const auto camera = homeCamera(*sphere);
+  auto before = render(*sphere, camera);
+  const auto uploads = renderer->geometryUploads();
+  for (glm::vec3& v : sphere->vertices)
+    v *= 0.5f;
+  auto unchanged = render(*sphere, camera);
+  EXPECT_EQ(hes_test::differentFraction(*before, *unchanged), 0.0)
+      << "without dirty() the cached buffers are drawn";
+  sphere->dirty();
+  auto after = render(*sphere, camera);
+  keep(*after, "dirtied_sphere");
+  EXPECT_EQ(renderer->geometryUploads(), uploads + 1);
+  const double ratio =
+      ImageMeasures::of(*after, kBlack).coverage / ImageMeasures::of(*before, kBlack).coverage;
+  EXPECT_NEAR(ratio, 0.25, 0.03);
+}
+
+TEST_F(RendererImage, StateSetWithoutProgramUsesTheDefaultProgram) {
+  auto bare = hes_test::makeSphere(1.0);
+  auto withState = hes_test::makeSphere(1.0);
+  withState->getOrCreateStateSet().setUniform("roughness", 0.5f);
+  const auto camera = homeCamera(*bare);
+  auto a = render(*bare, camera);
+  auto b = render(*withState, camera);
+  EXPECT_GT(ImageMeasures::of(*b, kBlack).coverage, 0.1);
+  EXPECT_LT(hes_test::differentFraction(*a, *b), 0.001);
+  EXPECT_TRUE(renderer->takeWarnings().empty());
+}
+
+TEST_F(RendererImage, MissingShaderFallsBackToTheDefaultWithAWarning) {
+  auto sphere = hes_test::makeSphere(1.0);
+  sg::StateSet& state = sphere->getOrCreateStateSet();
+  state.program.name = "absent";
+  state.program.shaders = {{sg::ShaderStage::Vertex, "no_such_shader.vert", ""},
+                           {sg::ShaderStage::Fragment, "no_such_shader.frag", ""}};
+  const auto camera = homeCamera(*sphere);
+  EXPECT_GT(ImageMeasures::of(*render(*sphere, camera), kBlack).coverage, 0.1);
+  const auto warnings = renderer->takeWarnings();
+  ASSERT_EQ(warnings.size(), 1u);
+  EXPECT_NE(warnings[0].find("no_such_shader.vert"), std::string::npos) << warnings[0];
+  render(*sphere, camera);
+  EXPECT_TRUE(renderer->takeWarnings().empty()) << "reported once";
+}
+
+constexpr const char* kTintVertex = R"(#version 330 core
+layout(location = 0) in vec3 position;
+uniform mat4 hes_ModelViewProjectionMatrix;
+void main() { gl_Position = hes_ModelViewProjectionMatrix * vec4(position, 1.0); }
+)";
+constexpr const char* kTintFragment = R"(#version 330 core
+uniform vec4 tint;
+out vec4 fragColor;
+void main() { fragColor = tint; }
+)";
+
+sg::Program tintProgram(const std::string& name) {
+  sg::Program program;
+  program.name = name;
+  program.shaders = {{sg::ShaderStage::Vertex, "", kTintVertex},
+                     {sg::ShaderStage::Fragment, "", std::string(kTintFragment) + "// " + name}};
+  return program;
+}
+
+TEST_F(RendererImage, UniformsComeFromTheNearestStateSet) {
+  auto root = sg::Group::create();
+  root->getOrCreateStateSet().program = tintProgram("tint");
+  root->getOrCreateStateSet().setUniform("tint", glm::vec4(1, 0, 0, 1));
+  auto left = sg::Transform::create();
+  left->matrix = glm::translate(glm::dmat4(1.0), glm::dvec3(-1.5, 0, 0));
+  left->addChild(hes_test::makeSphere(1.0));
+  auto right = sg::Transform::create();
+  right->matrix = glm::translate(glm::dmat4(1.0), glm::dvec3(1.5, 0, 0));
+  right->getOrCreateStateSet().setUniform("tint", glm::vec4(0, 1, 0, 1));
+  right->addChild(hes_test::makeSphere(1.0));
+  root->addChild(left);
+  root->addChild(right);
+  auto image = render(*root, homeCamera(*root));
+  keep(*image, "tinted_pair");
+  const auto* l = image->pixel<std::uint8_t>(kSize / 2 - kSize / 6, kSize / 2);
+  const auto* r = image->pixel<std::uint8_t>(kSize / 2 + kSize / 6, kSize / 2);
+  EXPECT_EQ(glm::ivec3(l[0], l[1], l[2]), glm::ivec3(255, 0, 0));
+  EXPECT_EQ(glm::ivec3(r[0], r[1], r[2]), glm::ivec3(0, 255, 0));
+  EXPECT_TRUE(renderer->takeWarnings().empty());
+}
+
+TEST_F(RendererImage, DrawsAreSortedByProgram) {
+  auto root = sg::Group::create();
+  for (int i = 0; i < 6; ++i) {
+    auto t = sg::Transform::create();
+    t->matrix = glm::translate(glm::dmat4(1.0), glm::dvec3(2.5 * i, 0, 0));
+    t->getOrCreateStateSet().program = tintProgram(i % 2 ? "odd" : "even");
+    t->getOrCreateStateSet().setUniform("tint", glm::vec4(1, 1, 1, 1));
+    t->addChild(hes_test::makeSphere(1.0));
+    root->addChild(t);
+  }
+  render(*root, homeCamera(*root));
+  EXPECT_EQ(renderer->lastFrame().drawItems, 6u);
+  EXPECT_EQ(renderer->lastFrame().programChanges, 2u);
+  EXPECT_EQ(renderer->cachedPrograms(), 2u);
+}
+
+TEST_F(RendererImage, GlObjectsOfRemovedNodesAreFreed) {
+  auto root = sg::Group::create();
+  auto first = hes_test::makeSphere(1.0);
+  first->getOrCreateStateSet().textures[0].image = hes_test::makeChecker(16, 2);
+  root->addChild(first);
+  root->addChild(hes_test::makeSphere(0.5));
+  const auto camera = homeCamera(*root);
+  render(*root, camera);
+  EXPECT_EQ(renderer->cachedGeometries(), 2u);
+  EXPECT_EQ(renderer->cachedTextures(), 1u);
+  root->removeChild(first.get());
+  first = nullptr;
+  render(*root, camera);
+  EXPECT_EQ(renderer->cachedGeometries(), 1u);
+  EXPECT_EQ(renderer->cachedTextures(), 0u);
+  // One that is kept elsewhere goes after the idle limit.
+  auto kept = root->children[0];
+  root->children.clear();
+  renderer->settings.maxIdleFrames = 2;
+  for (int i = 0; i < 2; ++i)
+    render(*root, camera);
+  EXPECT_EQ(renderer->cachedGeometries(), 1u);
+  render(*root, camera);
+  EXPECT_EQ(renderer->cachedGeometries(), 0u);
+}
+
+TEST_F(RendererImage, OverallColourAndWireframe) {
+  // Coarse, so that the wires leave most of the disc open.
+  auto sphere = hes_test::makeSphere(1.0, 16, 8);
+  sphere->colors = {glm::vec4(1, 0, 0, 1)};
+  sphere->colorBinding = sg::Binding::Overall;
+  sphere->dirty();
+  const auto camera = homeCamera(*sphere);
+  const ImageMeasures filled = ImageMeasures::of(*render(*sphere, camera), kBlack);
+  EXPECT_GT(filled.meanColor.r, 100.0);
+  EXPECT_LT(filled.meanColor.g, 1.0);
+  EXPECT_LT(filled.meanColor.b, 1.0);
+  renderer->settings.wireframe = true;
+  auto wire = render(*sphere, camera);
+  keep(*wire, "wireframe_sphere");
+  EXPECT_LT(ImageMeasures::of(*wire, kBlack).coverage, 0.6 * filled.coverage);
+  EXPECT_GT(ImageMeasures::of(*wire, kBlack).coverage, 0.05 * filled.coverage);
+}
+
+TEST_F(RendererImage, InconsistentGeometryIsReportedNotDrawn) {
+  auto sphere = hes_test::makeSphere(1.0);
+  sphere->primitives[0].indices.push_back(1000000);
+  sphere->dirty();
+  EXPECT_EQ(ImageMeasures::of(*render(*sphere, homeCamera(*sphere)), kBlack).coverage, 0.0);
+  const auto warnings = renderer->takeWarnings();
+  ASSERT_EQ(warnings.size(), 1u);
+  EXPECT_NE(warnings[0].find("sphere"), std::string::npos) << warnings[0];
+}
+
+}  // namespace

@@ -1,0 +1,96 @@
+#include "OffscreenCommand.h"
+
+#include <chrono>
+#include <iomanip>
+
+#include "FrameTimes.h"
+#include "SceneFiles.h"
+#include "render/EglSurfacelessContext.h"
+#include "render/FramebufferTarget.h"
+#include "render/Renderer.h"
+#include "render/ViewCamera.h"
+#include "sg/visitors/ComputeBoundsVisitor.h"
+
+namespace hes {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double msSince(Clock::time_point start) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+}
+
+void printWarnings(render::Renderer& renderer, std::ostream& err) {
+  for (const std::string& warning : renderer.takeWarnings())
+    err << "hes-view: warning: " << warning << "\n";
+}
+
+}  // namespace
+
+int runOffscreen(sg::Registry& registry, const OffscreenRequest& request, std::ostream& out,
+                 std::ostream& err) {
+  const auto loadStart = Clock::now();
+  sg::ref_ptr<sg::Group> scene = loadSceneFiles(registry, request.files, err);
+  if (!scene) return 1;
+  const double loadMs = msSince(loadStart);
+
+  auto context = render::EglSurfacelessContext::create();
+  if (auto* why = std::get_if<std::string>(&context)) {
+    err << "hes-view: no offscreen OpenGL context: " << *why << "\n";
+    return 1;
+  }
+  auto target = render::FramebufferTarget::create(request.size.width, request.size.height);
+  if (auto* why = std::get_if<std::string>(&target)) {
+    err << "hes-view: " << *why << "\n";
+    return 1;
+  }
+  auto made = render::Renderer::create();
+  if (auto* why = std::get_if<std::string>(&made)) {
+    err << "hes-view: " << *why << "\n";
+    return 1;
+  }
+  render::Renderer& renderer = *std::get<std::unique_ptr<render::Renderer>>(made);
+  render::FramebufferTarget& fbo = *std::get<std::unique_ptr<render::FramebufferTarget>>(target);
+
+  const glm::ivec4 viewport(0, 0, request.size.width, request.size.height);
+  render::ViewCamera camera;
+  camera.home(sg::computeBound(*scene), double(request.size.width) / request.size.height);
+  fbo.bind();
+
+  // The first frame uploads buffers, textures and programs: timed on its own.
+  const auto firstStart = Clock::now();
+  renderer.render(*scene, camera, viewport);
+  renderer.finish();
+  const double firstMs = msSince(firstStart);
+  printWarnings(renderer, err);
+
+  FrameTimes times;
+  for (int i = 0; i < request.frames; ++i) {
+    const auto start = Clock::now();
+    renderer.render(*scene, camera, viewport);
+    renderer.finish();
+    times.ms.push_back(msSince(start));
+  }
+  printWarnings(renderer, err);
+
+  if (!request.output.empty()) {
+    sg::WriteResult written = registry.writeImage(*fbo.readImage(), request.output);
+    if (!written.ok()) {
+      err << "hes-view: " << written.message() << "\n";
+      return 1;
+    }
+  }
+  const render::FrameStatistics& stats = renderer.lastFrame();
+  out << "renderer: " << renderer.glRenderer() << "\n"
+      << "size: " << request.size.width << "x" << request.size.height << "\n"
+      << "triangles: " << stats.triangles << "\n"
+      << "draw_calls: " << stats.drawCalls << "\n"
+      << std::fixed << std::setprecision(3) << "load_ms: " << loadMs << "\n"
+      << "first_frame_ms: " << firstMs << "\n"
+      << "frames: " << times.ms.size() << "\n"
+      << "frame_ms_mean: " << times.mean() << "\n"
+      << "frame_ms_median: " << times.median() << "\n";
+  return 0;
+}
+
+}  // namespace hes

@@ -1,0 +1,26 @@
+#pragma once
+
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include "ImageSize.h"
+#include "sg/io/Registry.h"
+
+namespace hes {
+
+struct OffscreenRequest {
+  std::vector<std::string> files;
+  ImageSize size{1280, 720};
+  int frames = 1;
+  std::string output;  // empty: no image written
+};
+
+// Renders the files from the home view into an offscreen framebuffer (EGL surfaceless) `frames`
+// times, each finished with glFinish so that its time is the GL's, writes the last frame through
+// the registry's image writers, and prints the timings, frame_ms_mean and frame_ms_median last.
+// Returns the process exit code.
+int runOffscreen(sg::Registry& registry, const OffscreenRequest& request, std::ostream& out,
+                 std::ostream& err);
+
+}  // namespace hes

@@ -1,0 +1,34 @@
+#pragma once
+
+namespace hes::render {
+
+// The vertex attribute locations every HES shader declares with layout(location = N). A geometry
+// without an array for one of them gets a constant value instead (normal (0,0,1), colour white,
+// texture coordinates (0,0)); hes_AttributeMask tells the shader which arrays are real.
+struct AttributeLocation {
+  static constexpr unsigned kPosition = 0;
+  static constexpr unsigned kNormal = 1;
+  static constexpr unsigned kTexCoord0 = 2;
+  static constexpr unsigned kTangent = 3;
+  static constexpr unsigned kColor = 4;
+  static constexpr unsigned kTexCoord1 = 5;
+  static constexpr unsigned kCount = 6;
+};
+
+// Uniforms the renderer sets on every program that declares them (all optional). Matrices are
+// float; "view" is eye space (camera at the origin looking down -z).
+struct BuiltinUniform {
+  static constexpr const char* kModelMatrix = "hes_ModelMatrix";            // mat4, local -> world
+  static constexpr const char* kViewMatrix = "hes_ViewMatrix";              // mat4, world -> eye
+  static constexpr const char* kProjectionMatrix = "hes_ProjectionMatrix";  // mat4
+  static constexpr const char* kModelViewMatrix = "hes_ModelViewMatrix";    // mat4
+  static constexpr const char* kModelViewProjectionMatrix = "hes_ModelViewProjectionMatrix";
+  static constexpr const char* kNormalMatrix = "hes_NormalMatrix";    // mat3, local -> eye normals
+  static constexpr const char* kAttributeMask = "hes_AttributeMask";  // int, bit per location
+  static constexpr const char* kTextureMask = "hes_TextureMask";      // int, bit per bound unit
+  static constexpr const char* kSceneCenter = "hes_SceneCenter";      // vec3, world bound centre
+  static constexpr const char* kSceneRadius = "hes_SceneRadius";      // float, world bound radius
+  static constexpr const char* kViewportSize = "hes_ViewportSize";    // vec2, pixels
+};
+
+}  // namespace hes::render

@@ -1,0 +1,42 @@
+#pragma once
+
+#include <epoxy/gl.h>
+
+#include <array>
+#include <string>
+#include <unordered_map>
+
+namespace hes::render {
+
+enum class Builtin {
+  ModelMatrix,
+  ViewMatrix,
+  ProjectionMatrix,
+  ModelViewMatrix,
+  ModelViewProjectionMatrix,
+  NormalMatrix,
+  AttributeMask,
+  TextureMask,
+  SceneCenter,
+  SceneRadius,
+  ViewportSize,
+  Count
+};
+
+struct ActiveUniform {
+  GLint location = -1;
+  GLenum type = 0;
+};
+
+// A linked program and what it declares: the built-in uniform locations (-1 when absent) and
+// every active uniform by name, for the state set's uniforms.
+struct GlProgram {
+  GLuint id = 0;
+  std::string name;
+  std::array<GLint, std::size_t(Builtin::Count)> builtins{};
+  std::unordered_map<std::string, ActiveUniform> uniforms;
+
+  GLint builtin(Builtin b) const { return builtins[std::size_t(b)]; }
+};
+
+}  // namespace hes::render

@@ -1,0 +1,266 @@
+#include "render/Renderer.h"
+
+#include <epoxy/gl.h>
+
+#include <algorithm>
+#include <glm/gtc/type_ptr.hpp>
+#include <numeric>
+#include <unordered_set>
+
+#include "GeometryCache.h"
+#include "ProgramCache.h"
+#include "TextureCache.h"
+#include "render/AttributeLocations.h"
+#include "render/DrawListVisitor.h"
+
+namespace hes::render {
+namespace {
+
+using L = AttributeLocation;
+
+struct BoundTexture {
+  unsigned unit;
+  GLuint texture;
+  GLuint sampler;
+  friend auto operator<=>(const BoundTexture&, const BoundTexture&) = default;
+};
+
+struct BoundUniform {
+  GLint location;
+  const sg::Uniform* uniform;
+};
+
+// A resolved state turned into GL names, once per state per frame.
+struct PreparedState {
+  const GlProgram* program = nullptr;
+  std::vector<BoundTexture> textures;
+  int textureMask = 0;
+  std::vector<BoundUniform> uniforms;
+};
+
+bool compatible(GLenum type, const sg::UniformValue& value) {
+  switch (value.index()) {
+    case 0:  // bool
+    case 1:  // int: also sampler units
+      return type != GL_FLOAT && type != GL_FLOAT_VEC2 && type != GL_FLOAT_VEC3 &&
+             type != GL_FLOAT_VEC4 && type != GL_FLOAT_MAT3 && type != GL_FLOAT_MAT4 &&
+             type != GL_FLOAT_MAT2;
+    case 2:
+      return type == GL_FLOAT;
+    case 3:
+      return type == GL_FLOAT_VEC2;
+    case 4:
+      return type == GL_FLOAT_VEC3;
+    case 5:
+      return type == GL_FLOAT_VEC4;
+    case 6:
+      return type == GL_FLOAT_MAT3;
+    case 7:
+      return type == GL_FLOAT_MAT4;
+    default:
+      return false;
+  }
+}
+
+void setUniform(GLint location, const sg::UniformValue& value) {
+  std::visit(
+      [location](const auto& v) {
+        using T = std::decay_t<decltype(v)>;
+        if constexpr (std::is_same_v<T, bool>)
+          glUniform1i(location, v ? 1 : 0);
+        else if constexpr (std::is_same_v<T, int>)
+          glUniform1i(location, v);
+        else if constexpr (std::is_same_v<T, float>)
+          glUniform1f(location, v);
+        else if constexpr (std::is_same_v<T, glm::vec2>)
+          glUniform2fv(location, 1, glm::value_ptr(v));
+        else if constexpr (std::is_same_v<T, glm::vec3>)
+          glUniform3fv(location, 1, glm::value_ptr(v));
+        else if constexpr (std::is_same_v<T, glm::vec4>)
+          glUniform4fv(location, 1, glm::value_ptr(v));
+        else if constexpr (std::is_same_v<T, glm::mat3>)
+          glUniformMatrix3fv(location, 1, GL_FALSE, glm::value_ptr(v));
+        else
+          glUniformMatrix4fv(location, 1, GL_FALSE, glm::value_ptr(v));
+      },
+      value);
+}
+
+void setMatrix(GLint location, const glm::dmat4& m) {
+  if (location < 0) return;
+  const glm::mat4 f(m);
+  glUniformMatrix4fv(location, 1, GL_FALSE, glm::value_ptr(f));
+}
+
+}  // namespace
+
+std::variant<std::unique_ptr<Renderer>, std::string> Renderer::create(ShaderLibrary shaders) {
+  std::unique_ptr<Renderer> renderer(new Renderer(std::move(shaders)));
+  std::string error;
+  if (!renderer->programs_->initialize(error)) return "default program: " + error;
+  return renderer;
+}
+
+Renderer::Renderer(ShaderLibrary shaders)
+    : programs_(std::make_unique<ProgramCache>(std::move(shaders))),
+      geometries_(std::make_unique<GeometryCache>()),
+      textures_(std::make_unique<TextureCache>()) {}
+
+Renderer::~Renderer() = default;
+
+void Renderer::render(const sg::Node& scene, const ViewCamera& camera, const glm::ivec4& viewport) {
+  ++frame_;
+  stats_ = {};
+  buildDrawList(scene, list_, settings.traversalMask);
+  stats_.drawItems = list_.items.size();
+
+  std::vector<PreparedState> prepared(list_.states.size());
+  for (std::size_t i = 0; i < list_.states.size(); ++i) {
+    const ResolvedState& state = list_.states[i];
+    PreparedState& p = prepared[i];
+    p.program = &programs_->get(state.program);
+    for (const auto& [unit, texture] : state.textures) {
+      const GLuint id = textures_->texture(*texture, frame_);
+      if (id == 0) continue;
+      p.textures.push_back({unit, id, textures_->sampler(*texture)});
+      if (unit < 31) p.textureMask |= 1 << unit;
+    }
+    for (const sg::Uniform* uniform : state.uniforms) {
+      auto found = p.program->uniforms.find(uniform->name);
+      if (found == p.program->uniforms.end()) continue;  // meant for another program
+      if (!compatible(found->second.type, uniform->value)) continue;
+      p.uniforms.push_back({found->second.location, uniform});
+    }
+  }
+
+  // Program first, then textures: the changes that cost most happen least.
+  std::vector<std::size_t> order(list_.items.size());
+  std::iota(order.begin(), order.end(), std::size_t(0));
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    const PreparedState& pa = prepared[list_.items[a].state];
+    const PreparedState& pb = prepared[list_.items[b].state];
+    if (pa.program->id != pb.program->id) return pa.program->id < pb.program->id;
+    if (pa.textures != pb.textures) return pa.textures < pb.textures;
+    return list_.items[a].state < list_.items[b].state;
+  });
+
+  glViewport(viewport.x, viewport.y, viewport.z, viewport.w);
+  glClearColor(camera.clearColor.r, camera.clearColor.g, camera.clearColor.b, camera.clearColor.a);
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_LESS);
+  glDisable(GL_CULL_FACE);
+  glPolygonMode(GL_FRONT_AND_BACK, settings.wireframe ? GL_LINE : GL_FILL);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+
+  const double aspect = viewport.w > 0 ? double(viewport.z) / double(viewport.w) : 1.0;
+  const glm::dmat4 projection = camera.projectionMatrix(aspect);
+  const glm::dmat4& view = camera.viewMatrix;
+  const glm::vec3 sceneCenter(list_.bound.valid() ? list_.bound.center() : glm::dvec3(0.0));
+  const float sceneRadius = float(list_.bound.radius());
+
+  GLuint currentProgram = 0;
+  std::size_t currentState = std::size_t(-1);
+  for (std::size_t index : order) {
+    const DrawItem& item = list_.items[index];
+    const PreparedState& state = prepared[item.state];
+    const GlProgram& program = *state.program;
+    if (program.id != currentProgram) {
+      glUseProgram(program.id);
+      currentProgram = program.id;
+      currentState = std::size_t(-1);
+      ++stats_.programChanges;
+      setMatrix(program.builtin(Builtin::ViewMatrix), view);
+      setMatrix(program.builtin(Builtin::ProjectionMatrix), projection);
+      if (GLint l = program.builtin(Builtin::SceneCenter); l >= 0)
+        glUniform3fv(l, 1, glm::value_ptr(sceneCenter));
+      if (GLint l = program.builtin(Builtin::SceneRadius); l >= 0) glUniform1f(l, sceneRadius);
+      if (GLint l = program.builtin(Builtin::ViewportSize); l >= 0)
+        glUniform2f(l, float(viewport.z), float(viewport.w));
+    }
+    if (item.state != currentState) {
+      currentState = item.state;
+      for (const BoundTexture& t : state.textures) {
+        glActiveTexture(GL_TEXTURE0 + t.unit);
+        glBindTexture(GL_TEXTURE_2D, t.texture);
+        glBindSampler(t.unit, t.sampler);
+        ++stats_.textureBinds;
+      }
+      if (GLint l = program.builtin(Builtin::TextureMask); l >= 0)
+        glUniform1i(l, state.textureMask);
+      for (const BoundUniform& u : state.uniforms)
+        setUniform(u.location, u.uniform->value);
+    }
+
+    const GlGeometry& geometry = geometries_->get(*item.geometry, frame_);
+    if (!geometry.drawable) continue;
+    const glm::dmat4 modelView = view * item.matrix;
+    setMatrix(program.builtin(Builtin::ModelMatrix), item.matrix);
+    setMatrix(program.builtin(Builtin::ModelViewMatrix), modelView);
+    setMatrix(program.builtin(Builtin::ModelViewProjectionMatrix), projection * modelView);
+    if (GLint l = program.builtin(Builtin::NormalMatrix); l >= 0) {
+      const glm::mat3 normal(glm::transpose(glm::inverse(glm::dmat3(modelView))));
+      glUniformMatrix3fv(l, 1, GL_FALSE, glm::value_ptr(normal));
+    }
+    if (GLint l = program.builtin(Builtin::AttributeMask); l >= 0)
+      glUniform1i(l, int(geometry.attributeMask));
+    // Constant attribute values are context state, not VAO state: set them per draw.
+    if (!(geometry.attributeMask & (1u << L::kNormal)))
+      glVertexAttrib3fv(L::kNormal, glm::value_ptr(geometry.constantNormal));
+    if (!(geometry.attributeMask & (1u << L::kColor)))
+      glVertexAttrib4fv(L::kColor, glm::value_ptr(geometry.constantColor));
+    if (!(geometry.attributeMask & (1u << L::kTexCoord0))) glVertexAttrib2f(L::kTexCoord0, 0, 0);
+    if (!(geometry.attributeMask & (1u << L::kTexCoord1))) glVertexAttrib2f(L::kTexCoord1, 0, 0);
+    if (!(geometry.attributeMask & (1u << L::kTangent))) glVertexAttrib4f(L::kTangent, 1, 0, 0, 1);
+    glBindVertexArray(geometry.vao);
+    for (const DrawCommand& draw : geometry.draws) {
+      if (draw.indexed)
+        glDrawElements(draw.mode, draw.count, GL_UNSIGNED_INT,
+                       reinterpret_cast<const void*>(draw.byteOffset));
+      else
+        glDrawArrays(draw.mode, draw.first, draw.count);
+      ++stats_.drawCalls;
+    }
+    stats_.triangles += geometry.triangles;
+  }
+  glBindVertexArray(0);
+  glUseProgram(0);
+
+  geometries_->sweep(frame_, settings.maxIdleFrames);
+  textures_->sweep(frame_, settings.maxIdleFrames);
+}
+
+void Renderer::finish() {
+  glFinish();
+}
+
+std::size_t Renderer::cachedGeometries() const {
+  return geometries_->size();
+}
+std::size_t Renderer::cachedTextures() const {
+  return textures_->size();
+}
+std::size_t Renderer::cachedPrograms() const {
+  return programs_->size();
+}
+std::uint64_t Renderer::geometryUploads() const {
+  return geometries_->uploads();
+}
+std::uint64_t Renderer::textureUploads() const {
+  return textures_->uploads();
+}
+
+std::string Renderer::glRenderer() const {
+  const auto* text = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
+  return text ? text : "";
+}
+
+std::vector<std::string> Renderer::takeWarnings() {
+  std::vector<std::string> out = programs_->takeWarnings();
+  for (auto& w : geometries_->takeWarnings())
+    out.push_back(std::move(w));
+  for (auto& w : textures_->takeWarnings())
+    out.push_back(std::move(w));
+  return out;
+}
+
+}  // namespace hes::render
