@@ -50,6 +50,8 @@ int runOffscreen(sg::Registry& registry, const OffscreenRequest& request, std::o
     return 1;
   }
   render::Renderer& renderer = *std::get<std::unique_ptr<render::Renderer>>(made);
+  renderer.settings.specular = request.specular;
+  renderer.settings.normalMap = request.normalMap;
   render::FramebufferTarget& fbo = *std::get<std::unique_ptr<render::FramebufferTarget>>(target);
 
   const glm::ivec4 viewport(0, 0, request.size.width, request.size.height);

@@ -13,7 +13,9 @@ struct OffscreenRequest {
   std::vector<std::string> files;
   ImageSize size{1280, 720};
   int frames = 1;
-  std::string output;  // empty: no image written
+  std::string output;     // empty: no image written
+  bool specular = true;   // RenderSettings::specular (--no-specular)
+  bool normalMap = true;  // RenderSettings::normalMap (--no-normal-map)
 };
 
 // Renders the files from the home view into an offscreen framebuffer (EGL surfaceless) `frames`

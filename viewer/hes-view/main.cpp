@@ -17,7 +17,14 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(1, 100000));
   app.add_option("--output", request.output,
                  "image file for the last frame; its extension picks the format");
+  bool noSpecular = false, noNormalMap = false;
+  app.add_flag("--no-specular", noSpecular,
+               "drop the shader's specular term (hes_SpecularEnabled 0), for comparison");
+  app.add_flag("--no-normal-map", noNormalMap,
+               "shade with the mesh's normals, not the normal map (hes_NormalMapEnabled 0)");
   CLI11_PARSE(app, argc, argv);
+  request.specular = !noSpecular;
+  request.normalMap = !noNormalMap;
 
   if (size.empty()) {
     std::cerr << "hes-view: only --offscreen WxH is available in this version\n";

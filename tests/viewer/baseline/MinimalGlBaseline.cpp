@@ -188,6 +188,9 @@ int main(int argc, char** argv) {
                glm::value_ptr(glm::vec3(bound.center())));
   glUniform1f(glGetUniformLocation(program, "hes_SceneRadius"), float(bound.radius()));
   glUniform2f(glGetUniformLocation(program, "hes_ViewportSize"), float(width), float(height));
+  // hes-view's defaults: the specular term and the normal map on (as Renderer's settings).
+  glUniform1i(glGetUniformLocation(program, "hes_SpecularEnabled"), 1);
+  glUniform1i(glGetUniformLocation(program, "hes_NormalMapEnabled"), 1);
 
   glViewport(0, 0, width, height);
   glEnable(GL_DEPTH_TEST);

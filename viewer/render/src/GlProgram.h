@@ -20,6 +20,8 @@ enum class Builtin {
   SceneCenter,
   SceneRadius,
   ViewportSize,
+  SpecularEnabled,
+  NormalMapEnabled,
   Count
 };
 

@@ -58,7 +58,9 @@ constexpr const char* kBuiltinNames[] = {BuiltinUniform::kModelMatrix,
                                          BuiltinUniform::kTextureMask,
                                          BuiltinUniform::kSceneCenter,
                                          BuiltinUniform::kSceneRadius,
-                                         BuiltinUniform::kViewportSize};
+                                         BuiltinUniform::kViewportSize,
+                                         BuiltinUniform::kSpecularEnabled,
+                                         BuiltinUniform::kNormalMapEnabled};
 static_assert(std::size(kBuiltinNames) == std::size_t(Builtin::Count));
 
 }  // namespace

@@ -176,6 +176,10 @@ void Renderer::render(const sg::Node& scene, const ViewCamera& camera, const glm
       if (GLint l = program.builtin(Builtin::SceneRadius); l >= 0) glUniform1f(l, sceneRadius);
       if (GLint l = program.builtin(Builtin::ViewportSize); l >= 0)
         glUniform2f(l, float(viewport.z), float(viewport.w));
+      if (GLint l = program.builtin(Builtin::SpecularEnabled); l >= 0)
+        glUniform1i(l, settings.specular ? 1 : 0);
+      if (GLint l = program.builtin(Builtin::NormalMapEnabled); l >= 0)
+        glUniform1i(l, settings.normalMap ? 1 : 0);
     }
     if (item.state != currentState) {
       currentState = item.state;

@@ -29,6 +29,11 @@ struct BuiltinUniform {
   static constexpr const char* kSceneCenter = "hes_SceneCenter";      // vec3, world bound centre
   static constexpr const char* kSceneRadius = "hes_SceneRadius";      // float, world bound radius
   static constexpr const char* kViewportSize = "hes_ViewportSize";    // vec2, pixels
+  // The comparison toggles of RenderSettings (int, 1 on, 0 off): a shader with a specular term
+  // or a normal map drops it when told 0. Defaults in GLSL should be 1 (`uniform int
+  // hes_SpecularEnabled = 1;`) so that a program used without the renderer shows everything.
+  static constexpr const char* kSpecularEnabled = "hes_SpecularEnabled";    // int, .specular
+  static constexpr const char* kNormalMapEnabled = "hes_NormalMapEnabled";  // int, .normalMap
 };
 
 }  // namespace hes::render

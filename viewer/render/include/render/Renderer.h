@@ -21,6 +21,10 @@ class TextureCache;
 struct RenderSettings {
   bool wireframe = false;
   std::uint32_t traversalMask = 0xffffffffu;
+  // For comparison: the specular term and the normal map of shaders that declare
+  // hes_SpecularEnabled / hes_NormalMapEnabled (AttributeLocations.h); off gives them 0.
+  bool specular = true;
+  bool normalMap = true;
   // GL objects of scene objects not drawn for this many frames are freed (those whose scene
   // object is gone are freed at once).
   std::uint64_t maxIdleFrames = 600;
