@@ -36,8 +36,16 @@ CommandResult run(const std::string& program, const std::vector<std::string>& ar
   std::vector<std::string> envStrings;
   // osgconv restructures what it writes unless told not to; the oracle must not.
   envStrings.emplace_back("OSG_OPTIMIZER=OFF");
+  // An extra entry replaces an inherited one of the same name (getenv finds the first).
+  const auto overridden = [&](const char* entry) {
+    for (const auto& extra : extraEnv) {
+      const std::size_t eq = extra.find('=');
+      if (eq != std::string::npos && std::strncmp(entry, extra.c_str(), eq + 1) == 0) return true;
+    }
+    return false;
+  };
   for (char** e = environ; *e; ++e)
-    if (std::strncmp(*e, "OSG_OPTIMIZER=", 14) != 0) envStrings.emplace_back(*e);
+    if (std::strncmp(*e, "OSG_OPTIMIZER=", 14) != 0 && !overridden(*e)) envStrings.emplace_back(*e);
   envStrings.insert(envStrings.end(), extraEnv.begin(), extraEnv.end());
   std::vector<char*> envp;
   for (auto& e : envStrings)

@@ -248,7 +248,10 @@ TEST(CookTorranceHesView, NoSpecularAndNoNormalMapOptionsChangeTheFrame) {
     std::vector<std::string> args = {(dir / "sphere.osgt").string(), "--offscreen", "200x200",
                                      "--output", output};
     if (*option) args.push_back(option);
-    const auto shown = hes_test::run(view, args);
+    // Under AddressSanitizer, LeakSanitizer's exit-time tracer crashes in this hes-view run
+    // ("Tracer caught signal 11", inside Mesa's teardown); its leaks are checked in-process by
+    // the renderer's own image tests. Harmless in a build without sanitizers.
+    const auto shown = hes_test::run(view, args, {"ASAN_OPTIONS=detect_leaks=0:abort_on_error=1"});
     ASSERT_EQ(shown.exitCode, 0) << shown.err;
     EXPECT_EQ(shown.err.find("warning"), std::string::npos) << shown.err;
     sg::ImageResult image = registry.readImage(output);
@@ -288,7 +291,10 @@ TEST(CookTorranceLiver, ThePipelinesLiverShowsWithHighlights) {
        {std::pair{full, std::string()}, std::pair{plain, std::string("--no-specular")}}) {
     std::vector<std::string> args = {scene, "--offscreen", "640x360", "--output", output.string()};
     if (!extra.empty()) args.push_back(extra);
-    const auto shown = hes_test::run(view, args);
+    // Under AddressSanitizer, LeakSanitizer's exit-time tracer crashes in this hes-view run
+    // ("Tracer caught signal 11", inside Mesa's teardown); its leaks are checked in-process by
+    // the renderer's own image tests. Harmless in a build without sanitizers.
+    const auto shown = hes_test::run(view, args, {"ASAN_OPTIONS=detect_leaks=0:abort_on_error=1"});
     ASSERT_EQ(shown.exitCode, 0) << shown.err;
     EXPECT_EQ(shown.err.find("warning"), std::string::npos) << shown.err;
   }

@@ -12,7 +12,7 @@ struct CommandResult {
 };
 
 // Runs a program with arguments (no shell), capturing both streams. OSG_OPTIMIZER=OFF is
-// always set for the child; `extraEnv` entries (NAME=VALUE) are added after the inherited ones.
+// always set for the child; `extraEnv` entries (NAME=VALUE) replace inherited ones of that name.
 CommandResult run(const std::string& program, const std::vector<std::string>& args,
                   const std::vector<std::string>& extraEnv = {});
 
