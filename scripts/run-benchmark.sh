@@ -193,6 +193,56 @@ if [[ -x $hes_pipeline ]]; then
   echo "no degenerate texture triangles; 95th percentile stretch < 2."
 fi
 
+# The viewer (issue 5): hes-view's frame time against hes-gl-baseline (the same mesh and shader
+# in plain GL) and side-by-side stereo against mono, offscreen at 1280x720 on llvmpipe, on the
+# liver hes-pipeline makes from the CHAOS case (the phantom where that case is missing). Each
+# figure is the median over $runs runs of each program's frame_ms_median (30 frames), the three
+# taking turns so that they see the same load.
+hes_view=$build_dir/bin/hes-view
+gl_baseline=$build_dir/bin/hes-gl-baseline
+if [[ -x $hes_pipeline && -x $hes_view && -x $gl_baseline ]]; then
+  viewer_case=$shared/chaos-mr-t2spir-1
+  [[ -f $viewer_case/case.json ]] || viewer_case=$work/phantom
+  warm_up "$hes_pipeline" liver --case "$viewer_case" --out "$work/viewer-liver" --no-truth --quiet
+  scene=$work/viewer-liver/liver.osgt
+  frame_ms() { "$@" 2>/dev/null | awk '/^frame_ms_median:/ { print $2 }'; }
+  warm_up "$hes_view" "$scene" --offscreen 1280x720 --frames 2
+  warm_up "$gl_baseline" "$scene" 1280x720 2
+  mono=() base=() sbs=() own=()
+  for ((i = 0; i < runs; i++)); do
+    mono+=("$(frame_ms "$hes_view" "$scene" --offscreen 1280x720 --frames 30)")
+    base+=("$(frame_ms "$gl_baseline" "$scene" 1280x720 30)")
+    sbs+=("$(frame_ms "$hes_view" "$scene" --offscreen 1280x720 --frames 30 --stereo side-by-side)")
+    own+=("$(frame_ms "$hes_view" "$scene" --offscreen 1280x720 --frames 30 --stereo side-by-side \
+      --split-eye-aspect)")
+  done
+  median() { printf '%s\n' "$@" | sort -n | awk '{ t[NR] = $1 }
+    END { printf "%.2f", (NR % 2) ? t[(NR + 1) / 2] : (t[NR / 2] + t[NR / 2 + 1]) / 2 }'; }
+  mono_ms=$(median "${mono[@]}")
+  base_ms=$(median "${base[@]}")
+  sbs_ms=$(median "${sbs[@]}")
+  own_ms=$(median "${own[@]}")
+  triangles=$("$hes_view" "$scene" --offscreen 64x64 --frames 1 2>/dev/null | awk '/^triangles:/ { print $2 }')
+  echo
+  echo "Viewer (offscreen 1280x720, $(basename "$viewer_case") liver, $triangles triangles, the" \
+    "full shader; frame_ms_median of 30 frames, median of $runs runs):"
+  printf '%-36s %10s %8s\n' "program" "ms/frame" "fps"
+  for row in "hes-view (mono):$mono_ms" "hes-gl-baseline:$base_ms" \
+    "hes-view --stereo side-by-side:$sbs_ms" "  the same, --split-eye-aspect:$own_ms"; do
+    awk -v n="${row%%:*}" -v t="${row##*:}" 'BEGIN { printf "%-36s %10.2f %8.1f\n", n, t, 1000 / t }'
+  done
+  awk -v m="$mono_ms" -v b="$base_ms" -v s="$sbs_ms" 'BEGIN {
+    r = m / b; q = m / s;
+    printf "target: hes-view within 1.15x of hes-gl-baseline: %.2fx, %s\n", r, (r <= 1.15) ? "met" : "NOT met";
+    printf "target: at least 20 fps mono: %.1f fps, %s\n", 1000 / m, (1000 / m >= 20) ? "met" : "NOT met";
+    printf "target: side-by-side at least 0.8x the mono rate: %.2fx, %s\n", q, (q >= 0.8) ? "met" : "NOT met" }'
+  echo "(side-by-side squeezes each eye's full view into its half, OSG's default; with"
+  echo " --split-eye-aspect each half is a view of its own, the model filling it: more pixels to shade)"
+  echo "(load average: $(cut -d' ' -f1-3 /proc/loadavg); figures from a busy machine vary)"
+else
+  echo "(no hes-pipeline, hes-view or hes-gl-baseline in $build_dir: no viewer figures)"
+fi
+
 if [[ -x $build_dir/bin/sg_bench ]]; then
   echo
   echo "Smoothing micro benchmark (sg::smooth on the liver, crease angle pi and pi/2):"

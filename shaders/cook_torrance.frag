@@ -58,6 +58,13 @@ const float kPi = 3.14159265358979;
 const float kLightIntensity = 1.2;  // per light, see the header
 const float kCubeHalfSide = 2.0;    // in bound radii, see the header
 
+// Toksvig's filtering of the normal map: a mipmapped texel averages the normals under it, and
+// the shorter that average, the more they spread. The spread widens the highlight's lobe
+// (m^2 + (1 - |n|) / |n|, Beckmann's variance), so that detail too fine for a pixel reads as a
+// duller, wider highlight instead of one-pixel glints that flicker as the model turns. An 8-bit
+// texel of a unit normal is up to ~0.006 off unit length: that much is taken for no spread.
+float normalSpread = 0.0;
+
 // The shading normal in eye space, facing the viewer's side of the surface.
 vec3 shadingNormal() {
   if ((hes_AttributeMask & 2) == 0)  // no normals: the face's own, from screen derivatives
@@ -73,6 +80,8 @@ vec3 shadingNormal() {
   t = normalize(t);
   vec3 b = cross(n, t) * (eyeTangent.w < 0.0 ? -1.0 : 1.0);
   vec3 m = texture(normalMap, uv).rgb * 2.0 - 1.0;
+  float len = length(m);
+  normalSpread = max(1.0 - len - 0.006, 0.0) / max(len, 0.1);
   return normalize(t * m.x + b * m.y + n * m.z);
 }
 
@@ -86,7 +95,7 @@ void main() {
   float nv = dot(n, v);
   float k = diffuseFraction;
   float m = max(roughness, 1e-3);  // m = 0 would divide by zero in (18)
-  float m2 = m * m;
+  float m2 = m * m + normalSpread;  // shadingNormal() set the spread
   float f = fresnel;
 
   // The cube's corners in eye space: centre + (+-1, +-1, +-1) * half side along the world axes.

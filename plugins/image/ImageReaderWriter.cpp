@@ -9,8 +9,8 @@ namespace hes::image {
 
 std::vector<sg::FormatInfo> ImageReaderWriter::formats() const {
   const std::pair<const char*, const char*> known[] = {
-      {"png", "PNG image"},  {"jpg", "JPEG image"},  {"jpeg", "JPEG image"},
-      {"tif", "TIFF image"}, {"tiff", "TIFF image"}, {"exr", "OpenEXR image"},
+      {"jpg", "JPEG image"},  {"jpeg", "JPEG image"},   {"tif", "TIFF image"},
+      {"tiff", "TIFF image"}, {"exr", "OpenEXR image"},
   };
   std::vector<sg::FormatInfo> list;
   for (const auto& [extension, description] : known) {
@@ -37,5 +37,8 @@ sg::WriteResult ImageReaderWriter::writeImage(const sg::Image& image,
 
 }  // namespace hes::image
 
-HES_PLUGIN(HES_PLUGIN_READER_WRITER, "image", "png jpg jpeg tif tiff exr",
-           "Images through OpenImageIO", hes::image::ImageReaderWriter)
+// PNG is the png plugin's (libpng alone loads far faster than OpenImageIO); readImageFile() and
+// writeImageFile() still take PNG when called directly. The Registry opens every plugin that
+// names an extension, so naming png here too would load OpenImageIO for every texture again.
+HES_PLUGIN(HES_PLUGIN_READER_WRITER, "image", "jpg jpeg tif tiff exr", "Images through OpenImageIO",
+           hes::image::ImageReaderWriter)

@@ -4,8 +4,9 @@
 
 namespace hes::image {
 
-// The "image" plugin: PNG, JPEG, TIFF and EXR through OpenImageIO, read into and written from
-// sg::Image. Reads no scenes, so hes-conv falls back to it for image-to-image conversions.
+// The "image" plugin: JPEG, TIFF and EXR through OpenImageIO (PNG is the png plugin's), read
+// into and written from sg::Image. Reads no scenes, so hes-conv falls back to it for image-to-image
+// conversions.
 class ImageReaderWriter : public sg::Inherit<sg::ReaderWriter, ImageReaderWriter> {
  public:
   std::vector<sg::FormatInfo> formats() const override;

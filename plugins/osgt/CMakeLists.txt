@@ -1,7 +1,11 @@
+# Threads: the images a scene names are decoded on threads of their own (OsgtImageLoader).
+find_package(Threads REQUIRED)
 hes_add_plugin(osgt
+  LIBRARIES Threads::Threads
   SOURCES
     OsgtGeometryReader.cpp
     OsgtGeometryWriter.cpp
+    OsgtImageLoader.cpp
     OsgtNames.cpp
     OsgtReadContext.cpp
     OsgtReader.cpp

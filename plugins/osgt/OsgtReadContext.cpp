@@ -1,5 +1,6 @@
 #include "OsgtReadContext.h"
 
+#include <algorithm>
 #include <cctype>
 #include <charconv>
 #include <cmath>
@@ -55,6 +56,28 @@ void OsgtReadContext::warn(const OsgtToken& at, std::string message) {
     warnings_.push_back(tokens.errorAt(at, std::move(message)));
   } else if (suppressedWarnings_++ == 0) {
     warnings_.push_back(tokens.errorAt(at, "further warnings suppressed"));
+  }
+}
+
+void OsgtReadContext::loadImageLater(sg::ref_ptr<sg::Image> image, std::filesystem::path path,
+                                     const OsgtToken& at) {
+  imageLoads_.start(std::move(image), std::move(path), tokens.errorAt(at, std::string()),
+                    warnings_.size());
+}
+
+void OsgtReadContext::finishImageLoads() {
+  auto failures = imageLoads_.finish();
+  // From the last: each insertion leaves the places of the earlier ones as they were.
+  for (auto it = failures.rbegin(); it != failures.rend(); ++it) {
+    if (warnings_.size() >= kMaxWarnings) {
+      if (suppressedWarnings_++ == 0) {
+        it->second.message = "further warnings suppressed";
+        warnings_.push_back(std::move(it->second));
+      }
+      continue;
+    }
+    const std::size_t index = std::min(it->first, warnings_.size());
+    warnings_.insert(warnings_.begin() + std::ptrdiff_t(index), std::move(it->second));
   }
 }
 

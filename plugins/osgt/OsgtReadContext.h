@@ -14,6 +14,7 @@
 #include <variant>
 #include <vector>
 
+#include "OsgtImageLoader.h"
 #include "OsgtNames.h"
 #include "OsgtTokenizer.h"
 #include "sg/core/ref_ptr.h"
@@ -99,6 +100,13 @@ class OsgtReadContext {
   void warn(const OsgtToken& at, std::string message);
   std::vector<sg::Diagnostic> takeWarnings() { return std::move(warnings_); }
 
+  // Starts decoding the image file `path` into `image` while parsing goes on; a failure is
+  // reported at `at`, among the warnings where a decode done on the spot would have put it.
+  void loadImageLater(sg::ref_ptr<sg::Image> image, std::filesystem::path path,
+                      const OsgtToken& at);
+  // Waits for the images started; call once the parse has succeeded.
+  void finishImageLoads();
+
   OsgtToken expectWord(std::string_view what);
   void expectOpen(std::string_view what);
   std::string readString(std::string_view what);
@@ -151,6 +159,7 @@ class OsgtReadContext {
   std::unordered_map<std::uint32_t, OsgtShared> shared_;
   std::unordered_set<std::uint32_t> open_;
   int depth_ = 0;
+  OsgtImageLoader imageLoads_;  // last: its decodes finish before the rest goes
 };
 
 template <class T>

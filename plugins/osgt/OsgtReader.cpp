@@ -382,6 +382,7 @@ sg::NodeResult readOsgt(std::string_view text, const std::string& fileName,
     if (!root)
       context.fail(rootToken,
                    "the root object " + rootToken.describe() + " is not a scene node HES reads");
+    context.finishImageLoads();
     return sg::NodeResult::loaded(root, context.takeWarnings());
   } catch (const OsgtError& e) {
     return sg::NodeResult::failure(e.diagnostic, context.takeWarnings());

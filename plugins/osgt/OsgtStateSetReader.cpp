@@ -4,8 +4,6 @@
 #include <string>
 #include <system_error>
 
-#include "sg/io/Registry.h"
-
 namespace hes::osgt {
 
 namespace {
@@ -259,7 +257,7 @@ sg::ref_ptr<sg::Image> OsgtStateSetReader::readImage(const OsgtToken& field) {
   return image;
 }
 
-void OsgtStateSetReader::loadPixels(sg::ref_ptr<sg::Image>& image, const OsgtToken& at) {
+void OsgtStateSetReader::loadPixels(const sg::ref_ptr<sg::Image>& image, const OsgtToken& at) {
   if (!context_.loadImages || image->fileName.empty()) return;
   std::filesystem::path path(image->fileName);
   if (path.is_relative()) path = context_.folder / path;
@@ -269,15 +267,9 @@ void OsgtStateSetReader::loadPixels(sg::ref_ptr<sg::Image>& image, const OsgtTok
         at, "image file " + path.string() + " not found; the texture keeps only its file name");
     return;
   }
-  sg::ImageResult loaded = sg::Registry::instance().readImage(path);
-  if (!loaded.ok() || !loaded.object()) {
-    context_.warn(at, "cannot load image " + path.string() + ": " + loaded.message() +
-                          "; the texture keeps only its file name");
-    return;
-  }
-  const std::string name = image->fileName;
-  image = loaded.object();
-  image->fileName = name;
+  // Decoded on another thread while the rest of the file is parsed; the image object is the
+  // one the scene refers to, and it gets its pixels before readOsgt() returns.
+  context_.loadImageLater(image, std::move(path), at);
 }
 
 std::shared_ptr<const std::vector<double>> OsgtStateSetReader::readUniformElements() {

@@ -28,7 +28,7 @@ class OsgtStateSetReader {
   std::shared_ptr<const sg::Shader> readShader();
   std::shared_ptr<const sg::Texture> readTexture2D(const OsgtObjectHeader& header);
   sg::ref_ptr<sg::Image> readImage(const OsgtToken& field);
-  void loadPixels(sg::ref_ptr<sg::Image>& image, const OsgtToken& at);
+  void loadPixels(const sg::ref_ptr<sg::Image>& image, const OsgtToken& at);
   std::shared_ptr<const sg::Uniform> readUniform();
   std::shared_ptr<const std::vector<double>> readUniformElements();
 

@@ -1,4 +1,5 @@
-# libFuzzer targets, one per `<name>_fuzz.cpp` whose plugin exists (hes_<name>_objects), and
+# libFuzzer targets, one per `<name>_fuzz.cpp` whose plugin (hes_<name>_objects) or library
+# (hes_<name>) exists, and
 # metaimage_fuzz for libpipeline's MetaImage reader. Only in a clang build with HES_FUZZ
 # (configured with HES_SANITIZE too, so ASan and UBSan watch every input). They run from
 # scripts/run-fuzzers.sh, not from ctest: a fuzz run is timed, not a test.
@@ -15,6 +16,9 @@ foreach(source ${fuzz_sources})
     set(fuzz_library pipeline)
   elseif(TARGET hes_${name}_objects)
     set(fuzz_library hes_${name}_objects)
+  elseif(TARGET hes_${name})
+    # A library of parsers rather than a plugin (hes_interact: scripts and kiosk configs).
+    set(fuzz_library hes_${name})
   else()
     message(STATUS "fuzz_${name}: skipped, no plugin target hes_${name}_objects")
     continue()

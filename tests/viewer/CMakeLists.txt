@@ -3,10 +3,16 @@
 file(GLOB viewer_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 hes_add_test(viewer_tests SOURCES ${viewer_test_sources} LIBRARIES hes_render)
 # hes-view, the plugins the tests read with and the stage plugins for the pipeline's liver.
-add_dependencies(viewer_tests hes-view hesplugin_ply hesplugin_stl hesplugin_osgt hesplugin_image)
+add_dependencies(viewer_tests hes-view hesplugin_ply hesplugin_stl hesplugin_osgt hesplugin_image
+                 hesplugin_png)
 
 # The minimal hand-written GL program the issue's frame-time ratio is measured against.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(EPOXY REQUIRED IMPORTED_TARGET epoxy)
+# TextOverlayTest reads GL state back to check what the overlay restores.
+target_link_libraries(viewer_tests PRIVATE PkgConfig::EPOXY)
 add_executable(hes-gl-baseline baseline/MinimalGlBaseline.cpp)
 target_link_libraries(hes-gl-baseline PRIVATE hes_render sg PkgConfig::EPOXY)
+
+# hes-view's window-independent interaction (manipulator, kiosk): its own target, no GL.
+add_subdirectory(interact)

@@ -205,6 +205,31 @@ TEST_F(CookTorranceImage, TheNormalMapChangesTheImageAndAFlatOneDoesNot) {
   // normal, which is what the cube of lights is for.)
 }
 
+// Bumps finer than a pixel (Toksvig's filtering in the shader): the mipmapped normal map's
+// shortened average widens the highlight into a duller, broader one, rather than leaving the
+// sharp lobe of the averaged (flat) normal, or one-pixel glints.
+TEST_F(CookTorranceImage, BumpsFinerThanAPixelWidenTheHighlight) {
+  auto white = solidImage(4, glm::ivec3(255));
+  // 1024 texels around the sphere's 2 pi, 256 bumps: 4 texels a bump, some 8 bumps a pixel.
+  auto fine = cookTorranceSphere(white, bumpyNormalMap(1024, 256));
+  auto flat = cookTorranceSphere(white, solidImage(4, kFlatNormal));
+  auto fineImage = draw(*fine, true, true);
+  auto flatImage = draw(*flat, true, true);
+  auto flatDiffuse = draw(*flat, false, true);
+  keep(*fineImage, "cook_torrance_sphere_fine_bumps");
+  const auto mask = modelMask(*flatDiffuse, kBlack);
+  const double diffuseMax = quantile(sortedLuminance(*flatDiffuse, mask), 1.0);
+  auto highlightArea = [&](const sg::Image& image) {
+    const auto lit = sortedLuminance(image, mask);
+    return double(
+        std::count_if(lit.begin(), lit.end(), [&](double l) { return l > diffuseMax + 10.0; }));
+  };
+  const double fineArea = highlightArea(*fineImage), flatArea = highlightArea(*flatImage);
+  RecordProperty("fine_highlight_pixels", std::to_string(fineArea));
+  RecordProperty("flat_highlight_pixels", std::to_string(flatArea));
+  EXPECT_GT(fineArea, 2.0 * flatArea);
+}
+
 TEST_F(CookTorranceImage, TheColourTextureShows) {
   auto checker = cookTorranceSphere(hes_test::makeChecker(64, 8), solidImage(4, kFlatNormal));
   auto white = cookTorranceSphere(solidImage(4, glm::ivec3(255)), solidImage(4, kFlatNormal));

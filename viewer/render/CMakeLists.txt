@@ -2,6 +2,8 @@
 # is current (an EGL surfaceless one here, a GLFW window later); the offscreen target is one class.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(EPOXY REQUIRED IMPORTED_TARGET epoxy)
+# Glyphs of the text overlay (TextOverlay).
+pkg_check_modules(FREETYPE REQUIRED IMPORTED_TARGET freetype2)
 
 file(GLOB render_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 add_library(hes_render SHARED ${render_sources})
@@ -10,7 +12,8 @@ target_include_directories(hes_render PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 # GL stays out of the public headers, so epoxy is private and users need no GL loader.
-target_link_libraries(hes_render PUBLIC sg PRIVATE PkgConfig::EPOXY ${CMAKE_DL_LIBS})
+target_link_libraries(hes_render PUBLIC sg PRIVATE PkgConfig::EPOXY PkgConfig::FREETYPE
+                                                  ${CMAKE_DL_LIBS})
 
 # Shaders are found, in this order, in HES_SHADER_PATH, beside the installed library
 # (../share/hes/shaders) and in the source tree (so that an edited shader needs no rebuild).

@@ -328,6 +328,7 @@ ReaderWriter* Registry::findReaderWriter(const std::string& extension, bool forW
 }
 
 std::string Registry::describeSearch() const {
+  std::lock_guard lock(mutex_);
   std::ostringstream out;
   out << "folders searched for plugins:";
   if (folders_.empty()) out << " none";

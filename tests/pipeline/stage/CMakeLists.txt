@@ -12,7 +12,7 @@ target_include_directories(pipeline_stage_tests PRIVATE ${hes_pipeline_tool_dir}
 add_dependencies(pipeline_stage_tests hes-pipeline hesplugin_dicom_stage hesplugin_volume_stage
                  hesplugin_levelset_stage hesplugin_surface_stage hesplugin_scene_stage hesplugin_stl
                  hesplugin_smooth_stage hesplugin_decimate_stage hesplugin_uv_stage
-                 hesplugin_texture_stage hesplugin_osgt hesplugin_ply hesplugin_image)
+                 hesplugin_texture_stage hesplugin_osgt hesplugin_ply hesplugin_image hesplugin_png)
 
 # segment refusing bad DICOM folders and volumes; reads SeriesInstanceUIDs with DCMTK to check
 # that the two-series error lists both.
@@ -22,4 +22,4 @@ hes_add_test(segment_bad_input_tests SOURCES SegmentBadInputTest.cpp
 add_dependencies(segment_bad_input_tests hes-pipeline hesplugin_dicom_stage hesplugin_volume_stage
                  hesplugin_levelset_stage hesplugin_surface_stage hesplugin_scene_stage hesplugin_stl
                  hesplugin_smooth_stage hesplugin_decimate_stage hesplugin_uv_stage
-                 hesplugin_texture_stage hesplugin_osgt hesplugin_ply hesplugin_image)
+                 hesplugin_texture_stage hesplugin_osgt hesplugin_ply hesplugin_image hesplugin_png)

@@ -129,7 +129,8 @@ TEST(ImageRoundTrip, FormatsListEveryExtension) {
     EXPECT_FALSE(f.readsNodes || f.writesNodes) << f.extension;
     extensions.push_back(f.extension);
   }
-  EXPECT_EQ(extensions, (std::vector<std::string>{"png", "jpg", "jpeg", "tif", "tiff", "exr"}));
+  // PNG is the png plugin's; readImageFile()/writeImageFile() above still take it directly.
+  EXPECT_EQ(extensions, (std::vector<std::string>{"jpg", "jpeg", "tif", "tiff", "exr"}));
 }
 
 // The Registry writes to a temporary twin with the same extension and renames it: the format

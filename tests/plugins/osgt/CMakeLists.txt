@@ -4,4 +4,4 @@ hes_add_test(osgt_tests
   LIBRARIES hes_osgt_objects)
 target_include_directories(osgt_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 # The hes-conv tests run the real command with the real plugin folder.
-add_dependencies(osgt_tests hes-conv hesplugin_osgt)
+add_dependencies(osgt_tests hes-conv hesplugin_osgt hesplugin_png)

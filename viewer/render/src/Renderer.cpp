@@ -94,6 +94,11 @@ void setMatrix(GLint location, const glm::dmat4& m) {
 
 }  // namespace
 
+struct Renderer::PreparedFrame {
+  std::vector<PreparedState> states;
+  std::vector<std::size_t> order;  // indices into the draw list's items, in draw order
+};
+
 std::variant<std::unique_ptr<Renderer>, std::string> Renderer::create(ShaderLibrary shaders) {
   std::unique_ptr<Renderer> renderer(new Renderer(std::move(shaders)));
   std::string error;
@@ -109,12 +114,36 @@ Renderer::Renderer(ShaderLibrary shaders)
 Renderer::~Renderer() = default;
 
 void Renderer::render(const sg::Node& scene, const ViewCamera& camera, const glm::ivec4& viewport) {
+  beginFrame(scene);
+  clear(viewport, camera.clearColor);
+  const double aspect = viewport.w > 0 ? double(viewport.z) / double(viewport.w) : 1.0;
+  drawView(camera.viewMatrix, camera.projectionMatrix(aspect), viewport);
+  endFrame();
+}
+
+void Renderer::clear(const glm::ivec4& viewport, const glm::vec4& color, bool clearColor,
+                     bool clearDepth) {
+  const GLbitfield mask =
+      (clearColor ? GL_COLOR_BUFFER_BIT : 0u) | (clearDepth ? GL_DEPTH_BUFFER_BIT : 0u);
+  if (mask == 0) return;
+  // glClear ignores the viewport: the scissor keeps a half's clear out of the other half.
+  glEnable(GL_SCISSOR_TEST);
+  glScissor(viewport.x, viewport.y, viewport.z, viewport.w);
+  glClearColor(color.r, color.g, color.b, color.a);
+  glDepthMask(GL_TRUE);
+  glClear(mask);
+  glDisable(GL_SCISSOR_TEST);
+}
+
+void Renderer::beginFrame(const sg::Node& scene) {
   ++frame_;
   stats_ = {};
   buildDrawList(scene, list_, settings.traversalMask);
   stats_.drawItems = list_.items.size();
+  if (!prepared_) prepared_ = std::make_unique<PreparedFrame>();
 
-  std::vector<PreparedState> prepared(list_.states.size());
+  std::vector<PreparedState>& prepared = prepared_->states;
+  prepared.assign(list_.states.size(), PreparedState{});
   for (std::size_t i = 0; i < list_.states.size(); ++i) {
     const ResolvedState& state = list_.states[i];
     PreparedState& p = prepared[i];
@@ -134,7 +163,8 @@ void Renderer::render(const sg::Node& scene, const ViewCamera& camera, const glm
   }
 
   // Program first, then textures: the changes that cost most happen least.
-  std::vector<std::size_t> order(list_.items.size());
+  std::vector<std::size_t>& order = prepared_->order;
+  order.resize(list_.items.size());
   std::iota(order.begin(), order.end(), std::size_t(0));
   std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
     const PreparedState& pa = prepared[list_.items[a].state];
@@ -143,24 +173,25 @@ void Renderer::render(const sg::Node& scene, const ViewCamera& camera, const glm
     if (pa.textures != pb.textures) return pa.textures < pb.textures;
     return list_.items[a].state < list_.items[b].state;
   });
+}
 
+void Renderer::drawView(const glm::dmat4& view, const glm::dmat4& projection,
+                        const glm::ivec4& viewport) {
+  if (!prepared_) return;  // no beginFrame yet
+  const std::vector<PreparedState>& prepared = prepared_->states;
   glViewport(viewport.x, viewport.y, viewport.z, viewport.w);
-  glClearColor(camera.clearColor.r, camera.clearColor.g, camera.clearColor.b, camera.clearColor.a);
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LESS);
+  glDepthMask(GL_TRUE);
   glDisable(GL_CULL_FACE);
   glPolygonMode(GL_FRONT_AND_BACK, settings.wireframe ? GL_LINE : GL_FILL);
-  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
 
-  const double aspect = viewport.w > 0 ? double(viewport.z) / double(viewport.w) : 1.0;
-  const glm::dmat4 projection = camera.projectionMatrix(aspect);
-  const glm::dmat4& view = camera.viewMatrix;
   const glm::vec3 sceneCenter(list_.bound.valid() ? list_.bound.center() : glm::dvec3(0.0));
   const float sceneRadius = float(list_.bound.radius());
 
   GLuint currentProgram = 0;
   std::size_t currentState = std::size_t(-1);
-  for (std::size_t index : order) {
+  for (std::size_t index : prepared_->order) {
     const DrawItem& item = list_.items[index];
     const PreparedState& state = prepared[item.state];
     const GlProgram& program = *state.program;
@@ -228,7 +259,9 @@ void Renderer::render(const sg::Node& scene, const ViewCamera& camera, const glm
   }
   glBindVertexArray(0);
   glUseProgram(0);
+}
 
+void Renderer::endFrame() {
   geometries_->sweep(frame_, settings.maxIdleFrames);
   textures_->sweep(frame_, settings.maxIdleFrames);
 }

@@ -99,7 +99,9 @@ class Registry {
   std::vector<std::string> problems_;
   std::vector<std::string> shadowed_;
   bool loaded_ = false;
-  std::recursive_mutex mutex_;
+  // Mutable so that describeSearch() can take it too: readers run on several threads (the
+  // OSGT reader decodes a scene's images in parallel) and may all fail at once.
+  mutable std::recursive_mutex mutex_;
 };
 
 // "reader/writer", "stage" or "device"; null for a kind this HES does not know.

@@ -9,7 +9,8 @@
 
 namespace hes::render {
 
-// An offscreen framebuffer of width x height: an RGBA8 colour and a 24-bit depth renderbuffer,
+// An offscreen framebuffer of width x height: an RGBA8 colour and a 24-bit depth renderbuffer
+// with 8 stencil bits (interlaced stereo masks rows with them),
 // in the GL context current at creation. A window's default framebuffer can stand in for it.
 class FramebufferTarget {
  public:

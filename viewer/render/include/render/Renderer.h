@@ -30,6 +30,7 @@ struct RenderSettings {
   std::uint64_t maxIdleFrames = 600;
 };
 
+// Counted from beginFrame on: a stereo frame sums both eyes' draws and triangles.
 struct FrameStatistics {
   std::size_t drawItems = 0;
   std::size_t drawCalls = 0;
@@ -50,7 +51,21 @@ class Renderer {
   Renderer(const Renderer&) = delete;
   Renderer& operator=(const Renderer&) = delete;
 
+  // One frame: clears the viewport (colour and depth) and draws the scene from the camera.
   void render(const sg::Node& scene, const ViewCamera& camera, const glm::ivec4& viewport);
+
+  // The same in steps, for drawing one traversal several times (the eyes of stereo):
+  // beginFrame walks the scene into the draw list and binds its states' programs and textures;
+  // drawView draws that list with a view and projection into a viewport (no clear), as often as
+  // asked; endFrame frees GL objects unseen for maxIdleFrames. The caller owns colour masks,
+  // stencil and draw buffers between the calls.
+  void beginFrame(const sg::Node& scene);
+  void drawView(const glm::dmat4& view, const glm::dmat4& projection, const glm::ivec4& viewport);
+  void endFrame();
+  // Clears colour and/or depth inside the viewport only (a scissored clear), under the colour
+  // mask in force.
+  static void clear(const glm::ivec4& viewport, const glm::vec4& color, bool clearColor = true,
+                    bool clearDepth = true);
   // Waits for the GL to finish the frame (for honest frame times).
   void finish();
 
@@ -72,11 +87,13 @@ class Renderer {
 
  private:
   explicit Renderer(ShaderLibrary shaders);
+  struct PreparedFrame;  // the draw list turned into GL names and a draw order
 
   std::unique_ptr<ProgramCache> programs_;
   std::unique_ptr<GeometryCache> geometries_;
   std::unique_ptr<TextureCache> textures_;
   DrawList list_;
+  std::unique_ptr<PreparedFrame> prepared_;
   FrameStatistics stats_;
   std::uint64_t frame_ = 0;
 };

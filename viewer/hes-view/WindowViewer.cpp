@@ -1,0 +1,449 @@
+#include "WindowViewer.h"
+
+#include <algorithm>
+#include <chrono>
+#include <filesystem>
+#include <numeric>
+#include <sstream>
+
+#include "SceneFiles.h"
+#include "interact/Keys.h"
+#include "render/ScreenCapture.h"
+#include "render/StatisticsLines.h"
+#include "sg/core/Visitor.h"
+#include "sg/nodes/HapticNode.h"
+#include "sg/nodes/TissuePresets.h"
+#include "sg/visitors/ComputeBoundsVisitor.h"
+
+namespace hes {
+namespace {
+
+namespace key = interact::key;
+using Type = interact::InputEvent::Type;
+
+constexpr std::size_t kFramesAveraged = 30;
+constexpr double kModelCheckSeconds = 1.0;
+// GLFW_KEY_KP_ADD and GLFW_KEY_KP_SUBTRACT.
+constexpr int kKeypadAdd = 334;
+constexpr int kKeypadSubtract = 333;
+
+const std::vector<std::string>& helpLines() {
+  static const std::vector<std::string> lines = {
+      "hes-view keys",
+      "",
+      "left drag       rotate",
+      "middle drag     pan (also ctrl or shift + left)",
+      "right drag      zoom (also the wheel)",
+      "space           home view",
+      "f               fullscreen",
+      "w               wireframe",
+      "s               statistics (cycles)",
+      "n               normal map on/off",
+      "p               specular term on/off",
+      "3               stereo mode (cycles)",
+      "+ / -           eye separation",
+      "[ / ]           screen distance",
+      "e               swap eyes",
+      "c               screenshot",
+      "? or h          this help",
+      "Esc             quit",
+  };
+  return lines;
+}
+
+// Sets the material of every haptic node under a node.
+class SetMaterialVisitor : public sg::Visitor {
+ public:
+  explicit SetMaterialVisitor(const sg::TissueMaterial& material) : material_(material) {}
+  using sg::Visitor::apply;
+  void apply(sg::HapticNode& node) override {
+    node.material = material_;
+    ++count;
+    traverse(node);
+  }
+  int count = 0;
+
+ private:
+  sg::TissueMaterial material_;
+};
+
+std::int64_t modificationStamp(const std::string& file) {
+  std::error_code ec;
+  const auto time = std::filesystem::last_write_time(file, ec);
+  if (ec) return 0;
+  return std::int64_t(time.time_since_epoch().count());
+}
+
+std::string formatted(const char* format, double value) {
+  char text[64];
+  std::snprintf(text, sizeof(text), format, value);
+  return text;
+}
+
+render::StereoMode nextStereoMode(render::StereoMode mode) {
+  using M = render::StereoMode;
+  switch (mode) {
+    case M::Mono:
+      return M::Anaglyph;
+    case M::Anaglyph:
+      return M::SideBySide;
+    case M::SideBySide:
+      return M::OverUnder;
+    case M::OverUnder:
+      return M::Interlaced;
+    case M::Interlaced:
+      return M::QuadBuffer;
+    case M::QuadBuffer:
+      return M::Mono;
+  }
+  return M::Mono;
+}
+
+}  // namespace
+
+WindowViewer::WindowViewer(sg::Registry& registry, WindowRequest request, std::ostream& out,
+                           std::ostream& err)
+    : registry_(registry), request_(std::move(request)), out_(out), err_(err) {}
+
+WindowViewer::~WindowViewer() = default;
+
+bool WindowViewer::loadScene(const std::vector<std::string>& files, std::string& why) {
+  std::ostringstream messages;
+  sg::ref_ptr<sg::Group> scene = loadSceneFiles(registry_, files, messages);
+  if (!scene) {
+    why = messages.str();
+    while (!why.empty() && why.back() == '\n')
+      why.pop_back();
+    return false;
+  }
+  err_ << messages.str();
+  scene_ = scene;
+  bound_ = sg::computeBound(*scene_);
+  return true;
+}
+
+bool WindowViewer::load() {
+  std::vector<std::string> files = request_.files;
+  if (request_.kiosk && !request_.kiosk->model.empty()) files = {request_.kiosk->model.string()};
+  if (request_.kiosk) {
+    modelFile_ = files.empty() ? std::string() : files.front();
+    modelStamp_ = modificationStamp(modelFile_);
+  }
+  std::string why;
+  if (loadScene(files, why)) return true;
+  if (!request_.kiosk) {
+    err_ << why << "\n";
+    return false;
+  }
+  // A kiosk keeps running: it says what went wrong and waits for a file it can show.
+  err_ << why << "\n";
+  scene_ = sg::Group::create();
+  bound_ = sg::BoundingBox();
+  pendingLoadMessage_ = "Could not load " + std::filesystem::path(modelFile_).filename().string();
+  return true;
+}
+
+bool WindowViewer::setUpGl() {
+  auto made = render::Renderer::create();
+  if (auto* why = std::get_if<std::string>(&made)) {
+    err_ << "hes-view: " << *why << "\n";
+    return false;
+  }
+  renderer_ = std::move(std::get<std::unique_ptr<render::Renderer>>(made));
+  renderer_->settings.specular = request_.specular;
+  renderer_->settings.normalMap = request_.normalMap;
+  auto stereo = render::StereoRenderer::create();
+  if (auto* why = std::get_if<std::string>(&stereo)) {
+    err_ << "hes-view: " << *why << "\n";
+    return false;
+  }
+  stereo_ = std::move(std::get<std::unique_ptr<render::StereoRenderer>>(stereo));
+  int width = 0, height = 0;
+  window().framebufferSize(width, height);
+  // Text at a size people read from a kiosk's distance too: 1/40 of the height, 14 px at least.
+  auto overlay = render::TextOverlay::create(std::max(14, height / 40));
+  if (auto* why = std::get_if<std::string>(&overlay))
+    err_ << "hes-view: warning: no on-screen text: " << *why << "\n";
+  else
+    overlay_ = std::move(std::get<std::unique_ptr<render::TextOverlay>>(overlay));
+  return true;
+}
+
+int WindowViewer::run(GlfwWindow& target) {
+  windowPointer_ = &target;
+  if (!setUpGl()) return 1;
+  int windowWidth = 0, windowHeight = 0;
+  window().windowSize(windowWidth, windowHeight);
+  manipulator_.setViewport(std::max(1, windowWidth), std::max(1, windowHeight));
+  manipulator_.fovyDegrees = camera_.fovyDegrees;
+  manipulator_.home(bound_, manipulator_.aspect());
+  const double start = window().time();
+  if (request_.kiosk)
+    kiosk_ = std::make_unique<interact::KioskController>(*request_.kiosk, manipulator_, start);
+  if (!pendingLoadMessage_.empty()) showMessage(pendingLoadMessage_, start);
+
+  while (!quit_ && !window().shouldClose()) {
+    // Wait for input when nothing moves; a kiosk and a script always run on.
+    const bool busy = redraw_ || animating();
+    for (const interact::InputEvent& event : window().pollEvents(busy ? 0.0 : 0.25))
+      handle(event, event.time);
+    for (unsigned c : window().takeCharacters())
+      handleCharacter(c);
+    const double now = window().time();
+    if (request_.script) runScript(now);
+    if (kiosk_) {
+      watchKioskModel(now);
+      kiosk_->update(now);
+    } else {
+      manipulator_.update(now);
+    }
+    if (!redraw_ && !animating()) continue;
+    drawFrame(now);
+  }
+  // GL objects go while their context is current: the window closes after this returns.
+  overlay_.reset();
+  stereo_.reset();
+  renderer_.reset();
+  return 0;
+}
+
+bool WindowViewer::animating() const {
+  return kiosk_ || request_.script || statistics_ > 0 || manipulator_.thrown() ||
+         manipulator_.animating() || !message_.empty();
+}
+
+void WindowViewer::handle(const interact::InputEvent& event, double now) {
+  redraw_ = true;
+  if (event.type == Type::Resize) {
+    int w = 0, h = 0;
+    window().windowSize(w, h);
+    manipulator_.setViewport(std::max(1, w), std::max(1, h));
+    return;
+  }
+  if (kiosk_) {
+    const interact::KioskAction action = kiosk_->handle(event);
+    switch (action.type) {
+      case interact::KioskAction::Type::Swallow:
+        return;
+      case interact::KioskAction::Type::Exit:
+        quit_ = true;
+        return;
+      case interact::KioskAction::Type::SetHealth:
+        setHealth(*action.health, now);
+        return;
+      case interact::KioskAction::Type::PassThrough:
+        break;
+    }
+  }
+  if (event.isKey()) {
+    if (event.type == Type::KeyPress) handleViewerKey(event, now);
+    if (event.key == key::Space) manipulator_.handle(event);
+    return;
+  }
+  manipulator_.handle(event);
+}
+
+void WindowViewer::handleViewerKey(const interact::InputEvent& event, double now) {
+  render::StereoSettings& stereo = request_.stereo;
+  switch (event.key) {
+    case key::Escape:
+      quit_ = true;
+      break;
+    case key::F:
+      window().setFullscreen(!window().fullscreen(), request_.window.fullscreenMonitor < 0
+                                                         ? 0
+                                                         : request_.window.fullscreenMonitor);
+      break;
+    case key::A + ('w' - 'a'):
+      renderer_->settings.wireframe = !renderer_->settings.wireframe;
+      break;
+    case key::A + ('s' - 'a'):
+      statistics_ = (statistics_ + 1) % 3;
+      break;
+    case key::A + ('n' - 'a'):
+      renderer_->settings.normalMap = !renderer_->settings.normalMap;
+      showMessage(std::string("Normal map ") + (renderer_->settings.normalMap ? "on" : "off"), now);
+      break;
+    case key::A + ('p' - 'a'):
+      renderer_->settings.specular = !renderer_->settings.specular;
+      showMessage(std::string("Specular term ") + (renderer_->settings.specular ? "on" : "off"),
+                  now);
+      break;
+    case key::A + ('c' - 'a'):
+      pendingScreenshots_.push_back(request_.screenshotPrefix + std::to_string(screenshots_++) +
+                                    ".png");
+      break;
+    case key::A + ('h' - 'a'):
+      help_ = !help_;
+      break;
+    case key::A + ('e' - 'a'):
+      stereo.swapEyes = !stereo.swapEyes;
+      showMessage(std::string("Eyes ") + (stereo.swapEyes ? "swapped" : "not swapped"), now);
+      break;
+    case key::D0 + 3:
+      stereo.mode = nextStereoMode(stereo.mode);
+      showMessage("Stereo: " + std::string(render::stereoModeName(stereo.mode)), now);
+      break;
+    case key::Equal:  // '+' is shift and '=' on most keyboards
+    case kKeypadAdd:
+    case key::Minus:
+    case kKeypadSubtract: {
+      const bool more = event.key == key::Equal || event.key == kKeypadAdd;
+      const double factor = more ? 1.25 : 1.0 / 1.25;
+      stereo.eyeSeparation *= factor;
+      showMessage("Eye separation " + formatted("%.4f m", stereo.eyeSeparation), now);
+      break;
+    }
+    case key::LeftBracket:
+    case key::RightBracket: {
+      const double factor = event.key == key::RightBracket ? 1.25 : 1.0 / 1.25;
+      stereo.screenDistance = std::clamp(stereo.screenDistance * factor, 0.01, 100.0);
+      showMessage("Screen distance " + formatted("%.3f m", stereo.screenDistance), now);
+      break;
+    }
+    default:
+      break;
+  }
+}
+
+void WindowViewer::handleCharacter(unsigned character) {
+  if (kiosk_) return;
+  if (character == '?') {
+    help_ = !help_;
+    redraw_ = true;
+  }
+}
+
+void WindowViewer::runScript(double now) {
+  if (scriptStart_ < 0.0) scriptStart_ = now;
+  for (const interact::ScriptStep& step : request_.script->takeDue(now - scriptStart_)) {
+    switch (step.kind) {
+      case interact::ScriptStep::Kind::Event: {
+        interact::InputEvent event = step.event;
+        event.time = now;
+        handle(event, now);
+        break;
+      }
+      case interact::ScriptStep::Kind::Character:
+        handleCharacter(step.character);
+        break;
+      case interact::ScriptStep::Kind::Screenshot:
+        pendingScreenshots_.push_back(step.path);
+        break;
+      case interact::ScriptStep::Kind::Quit:
+        // Screenshots asked for at the same time are taken by the last frame.
+        quitAfterFrame_ = true;
+        break;
+    }
+  }
+  redraw_ = true;
+}
+
+void WindowViewer::watchKioskModel(double now) {
+  if (modelFile_.empty() || now < nextModelCheck_) return;
+  nextModelCheck_ = now + kModelCheckSeconds;
+  const std::int64_t stamp = modificationStamp(modelFile_);
+  if (stamp == 0 || stamp == modelStamp_) return;
+  modelStamp_ = stamp;
+  std::string why;
+  const std::string name = std::filesystem::path(modelFile_).filename().string();
+  if (loadScene({modelFile_}, why)) {
+    manipulator_.home(bound_, manipulator_.aspect());
+    showMessage("Showing " + name, now);
+  } else {
+    err_ << why << "\n";
+    showMessage("Could not load " + name + "; showing the last model", now);
+  }
+}
+
+void WindowViewer::setHealth(const interact::HealthKey& health, double now) {
+  const sg::TissueMaterial material = sg::tissueMaterial(health.youngsModulusKPa);
+  SetMaterialVisitor visitor(material);
+  scene_->accept(visitor);
+  std::string text = health.preset.empty() ? "Liver stiffness" : "Liver " + health.preset;
+  if (auto preset = sg::findTissuePreset(health.preset)) text += ": " + preset->description;
+  text += formatted(" (%.1f kPa)", health.youngsModulusKPa);
+  showMessage(text, now);
+}
+
+void WindowViewer::showMessage(const std::string& text, double now) {
+  if (kiosk_) {
+    kiosk_->showMessage(text, now);
+    return;
+  }
+  message_ = text;
+  messageUntil_ = now + 3.0;
+}
+
+void WindowViewer::drawFrame(double now) {
+  redraw_ = false;
+  int width = 0, height = 0;
+  window().framebufferSize(width, height);
+  if (width <= 0 || height <= 0) return;  // minimised
+  if (lastFrameStart_ >= 0.0) {
+    frameMs_.push_back((now - lastFrameStart_) * 1000.0);
+    if (frameMs_.size() > kFramesAveraged) frameMs_.pop_front();
+  }
+  lastFrameStart_ = now;
+
+  camera_.viewMatrix = manipulator_.viewMatrix();
+  camera_.fitClipPlanes(bound_);
+  const glm::ivec4 viewport(0, 0, width, height);
+  stereo_->render(*renderer_, *scene_, camera_, viewport, request_.stereo);
+  if (!stereoFallbackReported_ && stereo_->lastMode() != request_.stereo.mode) {
+    stereoFallbackReported_ = true;
+    err_ << "hes-view: this window has no quad-buffer stereo visual; drawing "
+         << render::stereoModeName(stereo_->lastMode()) << " instead\n";
+  }
+  for (const std::string& warning : renderer_->takeWarnings())
+    err_ << "hes-view: warning: " << warning << "\n";
+  drawOverlay(width, height, now);
+  for (const std::string& path : pendingScreenshots_)
+    takeScreenshot(path, width, height);
+  pendingScreenshots_.clear();
+  window().swapBuffers();
+  if (quitAfterFrame_) quit_ = true;
+}
+
+void WindowViewer::drawOverlay(int width, int height, double now) {
+  if (!overlay_) return;
+  overlay_->begin({width, height});
+  const float margin = float(overlay_->pixelSize());
+  if (statistics_ == 1 && !frameMs_.empty()) {
+    const double mean = std::accumulate(frameMs_.begin(), frameMs_.end(), 0.0) / frameMs_.size();
+    overlay_->addPanel({margin, margin}, {formatted("%.1f fps", 1000.0 / mean)});
+  } else if (statistics_ == 2) {
+    const double mean =
+        frameMs_.empty() ? 0.0
+                         : std::accumulate(frameMs_.begin(), frameMs_.end(), 0.0) / frameMs_.size();
+    std::vector<std::string> lines = render::statisticsLines(renderer_->lastFrame(), mean);
+    lines.push_back("Stereo     " + std::string(render::stereoModeName(stereo_->lastMode())));
+    lines.push_back(formatted("Window     %.0f", width) + formatted("x%.0f", height));
+    overlay_->addPanel({margin, margin}, lines);
+  }
+  if (help_) {
+    const glm::vec2 size = overlay_->panelSize(helpLines());
+    overlay_->addPanel({float(width) - size.x - margin, margin}, helpLines());
+  }
+  std::string message = kiosk_ ? kiosk_->message() : message_;
+  if (!kiosk_ && now > messageUntil_) message_.clear(), message.clear();
+  if (!message.empty()) {
+    const std::vector<std::string> lines = {message};
+    const glm::vec2 size = overlay_->panelSize(lines);
+    overlay_->addPanel({(float(width) - size.x) / 2.0f, float(height) - size.y - 2.0f * margin},
+                       lines);
+  }
+  overlay_->draw();
+}
+
+void WindowViewer::takeScreenshot(const std::string& path, int width, int height) {
+  sg::ref_ptr<sg::Image> image = render::captureBackBuffer(width, height);
+  sg::WriteResult written = registry_.writeImage(*image, path);
+  if (!written.ok()) {
+    err_ << "hes-view: " << written.message() << "\n";
+    return;
+  }
+  out_ << "screenshot: " << path << "\n";
+}
+
+}  // namespace hes
