@@ -223,6 +223,19 @@ if [[ -x $hes_pipeline && -x $hes_view && -x $gl_baseline ]]; then
   sbs_ms=$(median "${sbs[@]}")
   own_ms=$(median "${own[@]}")
   triangles=$("$hes_view" "$scene" --offscreen 64x64 --frames 1 2>/dev/null | awk '/^triangles:/ { print $2 }')
+  # Loading (load_ms: reading the scene and its textures) and peak resident memory of a whole
+  # hes-view run with the liver at 1280x720.
+  loads=() rss="n/a"
+  for ((i = 0; i < runs; i++)); do
+    loads+=("$("$hes_view" "$scene" --offscreen 1280x720 --frames 2 2>/dev/null |
+      awk '/^load_ms:/ { print $2 }')")
+  done
+  load_ms=$(median "${loads[@]}")
+  if [[ -x /usr/bin/time ]]; then
+    /usr/bin/time -f "rss_kb %M" -o "$work/view-time.txt" "$hes_view" "$scene" --offscreen \
+      1280x720 --frames 30 >/dev/null 2>&1
+    rss=$(awk '/rss_kb/ { printf "%.0f", $2 / 1024 }' "$work/view-time.txt")
+  fi
   echo
   echo "Viewer (offscreen 1280x720, $(basename "$viewer_case") liver, $triangles triangles, the" \
     "full shader; frame_ms_median of 30 frames, median of $runs runs):"
@@ -236,6 +249,10 @@ if [[ -x $hes_pipeline && -x $hes_view && -x $gl_baseline ]]; then
     printf "target: hes-view within 1.15x of hes-gl-baseline: %.2fx, %s\n", r, (r <= 1.15) ? "met" : "NOT met";
     printf "target: at least 20 fps mono: %.1f fps, %s\n", 1000 / m, (1000 / m >= 20) ? "met" : "NOT met";
     printf "target: side-by-side at least 0.8x the mono rate: %.2fx, %s\n", q, (q >= 0.8) ? "met" : "NOT met" }'
+  awk -v l="$load_ms" -v r="$rss" 'BEGIN {
+    printf "target: loading under 200 ms: %.1f ms, %s\n", l, (l < 200) ? "met" : "NOT met";
+    if (r == "n/a") print "target: resident memory under 300 MB: not measured (no /usr/bin/time)";
+    else printf "target: resident memory under 300 MB: %d MB, %s\n", r, (r < 300) ? "met" : "NOT met" }'
   echo "(side-by-side squeezes each eye's full view into its half, OSG's default; with"
   echo " --split-eye-aspect each half is a view of its own, the model filling it: more pixels to shade)"
   echo "(load average: $(cut -d' ' -f1-3 /proc/loadavg); figures from a busy machine vary)"
