@@ -136,6 +136,18 @@ TEST_F(HesViewWindow, StatisticsHelpAndScreenshotKey) {
   EXPECT_FALSE(fs::exists(at("late.png"))) << "Esc quits";
 }
 
+TEST_F(HesViewWindow, PresetKeysSayTheStiffnessOnScreen) {
+  const auto r = view("0.3 screenshot " + at("before.png") + "\n0.4 key 4\n0.7 screenshot " +
+                          at("f4.png") + "\n0.8 quit\n",
+                      {organ(), "--window", "640x480"});
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  auto before = image(at("before.png")), f4 = image(at("f4.png"));
+  ASSERT_TRUE(before && f4);
+  // "Liver F4: cirrhosis (13.0 kPa)" at the bottom centre; the model above it unchanged.
+  EXPECT_GT(differentIn(*before, *f4, {120, 400, 400, 70}), 0.1);
+  EXPECT_LT(differentIn(*before, *f4, {0, 0, 640, 300}), 0.001);
+}
+
 TEST_F(HesViewWindow, SideBySideStereoAndQuadBufferFallback) {
   const auto r = view("0.3 screenshot " + at("sbs.png") + "\n0.4 quit\n",
                       {organ(), "--window", "640x480", "--stereo", "side-by-side"});

@@ -40,7 +40,8 @@ const std::vector<std::string>& helpLines() {
       "s               statistics (cycles)",
       "n               normal map on/off",
       "p               specular term on/off",
-      "3               stereo mode (cycles)",
+      "v               stereo mode (cycles)",
+      "1 to 5          stiffness: F0 F2 F3 F4 F4+",
       "+ / -           eye separation",
       "[ / ]           screen distance",
       "e               swap eyes",
@@ -280,7 +281,7 @@ void WindowViewer::handleViewerKey(const interact::InputEvent& event, double now
       stereo.swapEyes = !stereo.swapEyes;
       showMessage(std::string("Eyes ") + (stereo.swapEyes ? "swapped" : "not swapped"), now);
       break;
-    case key::D0 + 3:
+    case key::A + ('v' - 'a'):
       stereo.mode = nextStereoMode(stereo.mode);
       showMessage("Stereo: " + std::string(render::stereoModeName(stereo.mode)), now);
       break;
@@ -302,6 +303,17 @@ void WindowViewer::handleViewerKey(const interact::InputEvent& event, double now
       break;
     }
     default:
+      // 1 to 5: the fibrosis presets in their order, as a kiosk's default health keys.
+      if (event.key >= key::D0 + 1 && event.key <= key::D0 + 5) {
+        const auto& presets = sg::tissuePresets();
+        const std::size_t index = std::size_t(event.key - key::D0 - 1);
+        if (index < presets.size()) {
+          interact::HealthKey health;
+          health.preset = presets[index].name;
+          health.youngsModulusKPa = presets[index].youngsModulusKPa;
+          setHealth(health, now);
+        }
+      }
       break;
   }
 }

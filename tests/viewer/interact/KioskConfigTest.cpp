@@ -27,9 +27,13 @@ TEST(KioskConfig, NoFileGivesTheDefaults) {
   EXPECT_EQ(c.homeAfterS, 60.0);
   ASSERT_EQ(c.exitChord.size(), 4u);
   EXPECT_EQ(c.exitChord[3].codes, std::vector<int>{key::Q});
-  ASSERT_EQ(c.healthKeys.size(), 4u);
+  ASSERT_EQ(c.healthKeys.size(), 5u);
+  EXPECT_EQ(c.healthKeys[0].key.codes, std::vector<int>{key::D0 + 1});
+  EXPECT_EQ(c.healthKeys[0].preset, "F0");
   EXPECT_EQ(c.healthKeys[1].key.codes, std::vector<int>{key::D0 + 2});
   EXPECT_EQ(c.healthKeys[1].preset, "F2");
+  EXPECT_EQ(c.healthKeys[4].key.codes, std::vector<int>{key::D0 + 5});
+  EXPECT_EQ(c.healthKeys[4].preset, "F4+");
   EXPECT_TRUE(c.model.empty());
   EXPECT_GT(c.messageSeconds, 0.0);
 }

@@ -221,10 +221,13 @@ TEST(KioskController, HealthKeysSetTheirState) {
   const KioskAction f4 = kiosk.handle(InputEvent::keyPress(key::D0 + 4, 2.0));
   ASSERT_EQ(f4.type, Action::SetHealth);
   EXPECT_EQ(f4.health->youngsModulusKPa, 13.0);
+  const KioskAction f0 = kiosk.handle(InputEvent::keyPress(key::D0 + 1, 2.5));
+  ASSERT_EQ(f0.type, Action::SetHealth);
+  EXPECT_EQ(f0.health->youngsModulusKPa, 5.0);
   const KioskAction kpa = kiosk.handle(InputEvent::keyPress(key::F1 + 4, 3.0));
   ASSERT_EQ(kpa.type, Action::SetHealth);
   EXPECT_EQ(kpa.health->youngsModulusKPa, 42.0);
-  EXPECT_EQ(kiosk.handle(InputEvent::keyPress(key::D0 + 1, 4.0)).type, Action::PassThrough);
+  EXPECT_EQ(kiosk.handle(InputEvent::keyPress(key::D0 + 6, 4.0)).type, Action::PassThrough);
 }
 
 TEST(KioskController, AMessageLastsTheConfiguredTime) {

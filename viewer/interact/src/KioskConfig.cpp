@@ -250,12 +250,11 @@ std::vector<NamedKey> KioskConfig::defaultExitChord() {
 }
 
 std::vector<HealthKey> KioskConfig::defaultHealthKeys() {
+  // Keys 1 to 5 for the presets in their order (F0, F2, F3, F4, F4+), as in the viewer.
   std::vector<HealthKey> keys;
-  for (const char* stage : {"F0", "F2", "F3", "F4"}) {
-    const auto preset = sg::findTissuePreset(stage);
-    if (!preset) continue;
-    keys.push_back({keyFromName(std::string(1, stage[1])), preset->name, preset->youngsModulusKPa});
-  }
+  int digit = 1;
+  for (const sg::TissuePreset& preset : sg::tissuePresets())
+    keys.push_back({keyFromName(std::to_string(digit++)), preset.name, preset.youngsModulusKPa});
   return keys;
 }
 

@@ -33,7 +33,7 @@ struct KioskConfig {
   double messageSeconds = 5.0;
 
   static std::vector<NamedKey> defaultExitChord();    // ctrl+alt+shift+q
-  static std::vector<HealthKey> defaultHealthKeys();  // 0, 2, 3, 4 -> F0, F2, F3, F4
+  static std::vector<HealthKey> defaultHealthKeys();  // 1..5 -> F0, F2, F3, F4, F4+
 };
 
 struct KioskConfigResult {
