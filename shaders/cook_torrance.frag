@@ -34,6 +34,7 @@ in vec3 eyeNormal;
 in vec4 eyeTangent;
 in vec2 uv;
 in vec4 vertexColor;
+in vec3 restPosition;  // before the haptic tip's dent (the vertex shader moved eyePosition)
 
 uniform mat4 hes_ViewMatrix;
 uniform vec3 hes_SceneCenter;
@@ -43,6 +44,11 @@ uniform int hes_TextureMask;    // bit 0 colour map bound, bit 1 normal map boun
 // The renderer's comparison toggles; 1 (on) where a program is used without the renderer.
 uniform int hes_SpecularEnabled = 1;
 uniform int hes_NormalMapEnabled = 1;
+// The haptic tip's dent, as in the vertex shader.
+uniform vec3 hes_IndentCenter;
+uniform vec3 hes_IndentDirection = vec3(0.0, 0.0, -1.0);
+uniform float hes_IndentDepth = 0.0;
+uniform float hes_IndentTipRadius = 1.0;
 
 uniform sampler2D colorMap;   // unit 0
 uniform sampler2D normalMap;  // unit 1: RGB = n * 0.5 + 0.5 in (T = +u, B = +v, N)
@@ -65,12 +71,31 @@ const float kCubeHalfSide = 2.0;    // in bound radii, see the header
 // texel of a unit normal is up to ~0.006 off unit length: that much is taken for no spread.
 float normalSpread = 0.0;
 
+// The normal tilted by the dent's slope, per pixel (the mesh's vertices are a few millimetres
+// apart, the dent's contact radius about as small): the surface height drops by u(r) along the
+// push, so the normal gains du/dr along the radial direction (du/dr = -r / R inside the contact,
+// 2 (a sqrt(r^2 - a^2) / r - r asin(a / r)) / (pi R) outside), faded as the displacement is.
+vec3 dentedNormal(vec3 n) {
+  if (hes_IndentDepth <= 0.0) return n;
+  float R = hes_IndentTipRadius, d = hes_IndentDepth;
+  float a = sqrt(R * d);
+  vec3 q = restPosition - hes_IndentCenter;
+  float along = dot(q, hes_IndentDirection);
+  vec3 radial = q - along * hes_IndentDirection;
+  float r = length(radial);
+  if (r < 1e-6 * a) return n;
+  float slope = r <= a ? -r / R
+                       : 2.0 * (a * sqrt(r * r - a * a) / r - r * asin(a / r)) / (kPi * R);
+  float fade = along / (3.0 * a);
+  return normalize(n + slope * exp(-fade * fade) * (radial / r));
+}
+
 // The shading normal in eye space, facing the viewer's side of the surface.
 vec3 shadingNormal() {
   if ((hes_AttributeMask & 2) == 0)  // no normals: the face's own, from screen derivatives
     return normalize(cross(dFdx(eyePosition), dFdy(eyePosition)));
   // Two-sided: a back face seen through an open mesh is shaded as its own front.
-  vec3 n = normalize(gl_FrontFacing ? eyeNormal : -eyeNormal);
+  vec3 n = dentedNormal(normalize(gl_FrontFacing ? eyeNormal : -eyeNormal));
   bool mapped = hes_NormalMapEnabled != 0 && (hes_TextureMask & 2) != 0 &&
                 (hes_AttributeMask & 12) == 12;
   if (!mapped) return n;

@@ -230,6 +230,48 @@ TEST_F(CookTorranceImage, BumpsFinerThanAPixelWidenTheHighlight) {
   EXPECT_GT(fineArea, 2.0 * flatArea);
 }
 
+// The haptic tip's dent (RenderSettings::indentation): pressed into the sphere's point nearest
+// the camera, it changes the image around that point, only there, and a depth of 0 is no dent.
+TEST_F(CookTorranceImage, TheHapticTipsDentShowsWhereItPresses) {
+  auto sphere =
+      cookTorranceSphere(solidImage(4, glm::ivec3(230, 120, 100)), solidImage(4, kFlatNormal));
+  const auto camera = homeCamera(*sphere);  // looks along +y at the centre
+  auto plain = render(*sphere, camera);
+  hes::render::Indentation& dent = renderer->settings.indentation;
+  dent.center = glm::dvec3(0.0, -1.0, 0.0);
+  dent.direction = glm::dvec3(0.0, 1.0, 0.0);
+  dent.tipRadius = 0.5;
+  dent.depth = 0.0;
+  auto none = render(*sphere, camera);
+  dent.depth = 0.3;  // contact radius sqrt(0.5 * 0.3) = 0.39 of the sphere's radius, ~28 pixels
+  auto dented = render(*sphere, camera);
+  dent.depth = 0.0;
+  keep(*dented, "cook_torrance_sphere_dent");
+  EXPECT_EQ(hes_test::differentFraction(*plain, *none, 0), 0.0);
+  auto differentIn = [&](int x0, int y0, int size) {
+    int different = 0;
+    for (int y = y0; y < y0 + size; ++y)
+      for (int x = x0; x < x0 + size; ++x)
+        for (int c = 0; c < 3; ++c)
+          if (std::abs(int(plain->pixel<std::uint8_t>(x, y)[c]) -
+                       int(dented->pixel<std::uint8_t>(x, y)[c])) > 2) {
+            ++different;
+            break;
+          }
+    return double(different) / (size * size);
+  };
+  const int middle = kSize / 2;
+  // (The eight lights' diffuse sum hardly depends on the normal, so the dent shows mostly as a
+  // faint ring; the highlights and the tip drawn over it do the rest in the viewer.)
+  const double atTip = differentIn(middle - 20, middle - 20, 40);
+  const double aside = differentIn(middle - 62, middle - 62, 16);  // 0.75 radii up and left
+  RecordProperty("changed_at_tip", std::to_string(atTip));
+  RecordProperty("changed_aside", std::to_string(aside));
+  EXPECT_GT(atTip, 0.3);
+  EXPECT_LT(aside, atTip / 5.0) << "the dent is local: " << atTip << " at the tip, " << aside
+                                << " aside";
+}
+
 TEST_F(CookTorranceImage, TheColourTextureShows) {
   auto checker = cookTorranceSphere(hes_test::makeChecker(64, 8), solidImage(4, kFlatNormal));
   auto white = cookTorranceSphere(solidImage(4, glm::ivec3(255)), solidImage(4, kFlatNormal));

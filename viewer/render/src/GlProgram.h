@@ -22,6 +22,10 @@ enum class Builtin {
   ViewportSize,
   SpecularEnabled,
   NormalMapEnabled,
+  IndentCenter,
+  IndentDirection,
+  IndentDepth,
+  IndentTipRadius,
   Count
 };
 

@@ -60,7 +60,11 @@ constexpr const char* kBuiltinNames[] = {BuiltinUniform::kModelMatrix,
                                          BuiltinUniform::kSceneRadius,
                                          BuiltinUniform::kViewportSize,
                                          BuiltinUniform::kSpecularEnabled,
-                                         BuiltinUniform::kNormalMapEnabled};
+                                         BuiltinUniform::kNormalMapEnabled,
+                                         BuiltinUniform::kIndentCenter,
+                                         BuiltinUniform::kIndentDirection,
+                                         BuiltinUniform::kIndentDepth,
+                                         BuiltinUniform::kIndentTipRadius};
 static_assert(std::size(kBuiltinNames) == std::size_t(Builtin::Count));
 
 }  // namespace

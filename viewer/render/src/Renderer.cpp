@@ -16,6 +16,23 @@
 namespace hes::render {
 namespace {
 
+// The dent's uniforms in eye space, where the wet-liver shader works.
+void setIndentation(const GlProgram& program, const Indentation& dent, const glm::dmat4& view) {
+  const glm::vec3 center(view * glm::dvec4(dent.center, 1.0));
+  const glm::dvec3 pushed = glm::dmat3(view) * dent.direction;
+  const double length = glm::length(pushed);
+  const glm::vec3 direction = length > 0.0 ? glm::vec3(pushed / length) : glm::vec3(0, 0, -1);
+  const bool on = dent.depth > 0.0 && dent.tipRadius > 0.0 && length > 0.0;
+  if (GLint l = program.builtin(Builtin::IndentCenter); l >= 0)
+    glUniform3fv(l, 1, glm::value_ptr(center));
+  if (GLint l = program.builtin(Builtin::IndentDirection); l >= 0)
+    glUniform3fv(l, 1, glm::value_ptr(direction));
+  if (GLint l = program.builtin(Builtin::IndentDepth); l >= 0)
+    glUniform1f(l, on ? float(dent.depth) : 0.0f);
+  if (GLint l = program.builtin(Builtin::IndentTipRadius); l >= 0)
+    glUniform1f(l, on ? float(dent.tipRadius) : 1.0f);
+}
+
 using L = AttributeLocation;
 
 struct BoundTexture {
@@ -211,6 +228,7 @@ void Renderer::drawView(const glm::dmat4& view, const glm::dmat4& projection,
         glUniform1i(l, settings.specular ? 1 : 0);
       if (GLint l = program.builtin(Builtin::NormalMapEnabled); l >= 0)
         glUniform1i(l, settings.normalMap ? 1 : 0);
+      setIndentation(program, settings.indentation, view);
     }
     if (item.state != currentState) {
       currentState = item.state;

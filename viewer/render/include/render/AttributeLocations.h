@@ -34,6 +34,12 @@ struct BuiltinUniform {
   // hes_SpecularEnabled = 1;`) so that a program used without the renderer shows everything.
   static constexpr const char* kSpecularEnabled = "hes_SpecularEnabled";    // int, .specular
   static constexpr const char* kNormalMapEnabled = "hes_NormalMapEnabled";  // int, .normalMap
+  // RenderSettings::indentation, the haptic tip's dimple, in eye space: where the tip touches,
+  // the direction it pushes (unit), how deep (0: none) and the tip's radius (scene units).
+  static constexpr const char* kIndentCenter = "hes_IndentCenter";        // vec3
+  static constexpr const char* kIndentDirection = "hes_IndentDirection";  // vec3
+  static constexpr const char* kIndentDepth = "hes_IndentDepth";          // float
+  static constexpr const char* kIndentTipRadius = "hes_IndentTipRadius";  // float
 };
 
 }  // namespace hes::render

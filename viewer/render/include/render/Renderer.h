@@ -18,6 +18,16 @@ class ProgramCache;
 class GeometryCache;
 class TextureCache;
 
+// Where a haptic tip presses into the surface (world coordinates, scene units): shaders that
+// declare the hes_Indent* uniforms dent the surface there as a rigid sphere of `tipRadius`
+// pressed `depth` deep along `direction` dents an elastic half-space (Hertz).
+struct Indentation {
+  glm::dvec3 center{0.0};                // the contact point on the undented surface
+  glm::dvec3 direction{0.0, 0.0, -1.0};  // the push, unit
+  double depth = 0.0;                    // 0: no dent
+  double tipRadius = 1.0;
+};
+
 struct RenderSettings {
   bool wireframe = false;
   std::uint32_t traversalMask = 0xffffffffu;
@@ -25,6 +35,7 @@ struct RenderSettings {
   // hes_SpecularEnabled / hes_NormalMapEnabled (AttributeLocations.h); off gives them 0.
   bool specular = true;
   bool normalMap = true;
+  Indentation indentation;
   // GL objects of scene objects not drawn for this many frames are freed (those whose scene
   // object is gone are freed at once).
   std::uint64_t maxIdleFrames = 600;
