@@ -4,7 +4,7 @@ file(GLOB viewer_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cp
 hes_add_test(viewer_tests SOURCES ${viewer_test_sources} LIBRARIES hes_render)
 # hes-view, the plugins the tests read with and the stage plugins for the pipeline's liver.
 add_dependencies(viewer_tests hes-view hesplugin_ply hesplugin_stl hesplugin_osgt hesplugin_image
-                 hesplugin_png)
+                 hesplugin_png hesplugin_sim)
 
 # The minimal hand-written GL program the issue's frame-time ratio is measured against.
 find_package(PkgConfig REQUIRED)

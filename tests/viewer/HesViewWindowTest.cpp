@@ -13,6 +13,7 @@
 #include "hes_test/Command.h"
 #include "hes_test/TestEnvironment.h"
 #include "sg/io/Registry.h"
+#include "sg/nodes/HapticNode.h"
 
 namespace {
 
@@ -230,6 +231,49 @@ TEST_F(HesViewWindow, KioskKeepsTheLastModelWhenAFileFailsToLoad) {
   auto none = image(at("none.png"));
   ASSERT_TRUE(none);
   EXPECT_GT(hes_test::ImageMeasures::of(*none, kBackground).coverage, 0.005) << "a message";
+}
+
+// The sim device in the window: the mouse puts the tip over the model, the wheel pushes it in;
+// the loop runs, touches, pushes back, and a stiffer preset pushes back harder. (28 steps of
+// 0.5 mm: 4 mm past the surface from the 10 mm hover, below the device's 3 N.)
+TEST_F(HesViewWindow, TheSimulatedTipTouchesTheModelAndPushesBack) {
+  // A HapticNode is what the loop touches: the organ as the pipeline's scene has it.
+  const fs::path scene = dir_ / "organ.osgt";
+  {
+    sg::NodeResult read = registry_.readNode(organ());
+    ASSERT_TRUE(read.ok()) << read.message();
+    auto haptic = sg::HapticNode::create();
+    haptic->addChild(read.object());
+    auto written = registry_.writeNode(*haptic, scene);
+    ASSERT_TRUE(written.ok()) << written.message();
+  }
+  auto poke = [&](const char* preset) {
+    return view(std::string("0.3 move 320 240\n0.4 key ") + preset +
+                    "\n0.5 scroll 0 14\n0.7 scroll 0 14\n1.5 screenshot " + at("poke.png") +
+                    "\n1.6 quit\n",
+                {scene.string(), "--window", "640x480", "--haptic", "sim"});
+  };
+  auto number = [](const std::string& out, const std::string& key) {
+    const auto at = out.find(key + ": ");
+    return at == std::string::npos ? -1.0 : std::stod(out.substr(at + key.size() + 2));
+  };
+  const auto soft = poke("1");
+  ASSERT_EQ(soft.exitCode, 0) << soft.err;
+  EXPECT_NE(soft.out.find("haptics: sim"), std::string::npos) << soft.out;
+  EXPECT_GT(number(soft.out, "haptic_ticks"), 500.0) << soft.out;
+  EXPECT_GT(number(soft.out, "haptic_contact_ticks"), 50.0) << soft.out;
+  const double softForce = number(soft.out, "haptic_max_force_n");
+  EXPECT_GT(softForce, 0.01) << soft.out;
+  const auto hard = poke("5");
+  ASSERT_EQ(hard.exitCode, 0) << hard.err;
+  EXPECT_GT(number(hard.out, "haptic_max_force_n"), 2.0 * softForce) << hard.out;
+
+  const auto none = view("0.3 quit\n", {scene.string(), "--haptic", "nosuch"});
+  EXPECT_EQ(none.exitCode, 1);
+  EXPECT_NE(none.err.find("nosuch"), std::string::npos) << none.err;
+  const auto list = hes_test::run(hesView(), {"--list-devices"});
+  EXPECT_EQ(list.exitCode, 0) << list.err;
+  EXPECT_NE(list.out.find("sim"), std::string::npos) << list.out;
 }
 
 TEST_F(HesViewWindow, BadScriptsAndNoDisplay) {

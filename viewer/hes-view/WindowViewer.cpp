@@ -182,6 +182,13 @@ int WindowViewer::run(GlfwWindow& target) {
   if (request_.kiosk)
     kiosk_ = std::make_unique<interact::KioskController>(*request_.kiosk, manipulator_, start);
   if (!pendingLoadMessage_.empty()) showMessage(pendingLoadMessage_, start);
+  if (!request_.haptic.empty() && !startHaptics(start)) {
+    overlay_.reset();
+    stereo_.reset();
+    renderer_.reset();
+    return 1;
+  }
+  sceneChanged();
 
   while (!quit_ && !window().shouldClose()) {
     // Wait for input when nothing moves; a kiosk and a script always run on.
@@ -198,9 +205,16 @@ int WindowViewer::run(GlfwWindow& target) {
     } else {
       manipulator_.update(now);
     }
+    updateHaptics(now);
     if (!redraw_ && !animating()) continue;
     drawFrame(now);
   }
+  if (haptic_) {
+    out_ << "haptic_ticks: " << haptic_->loopTicks() << "\n"
+         << "haptic_contact_ticks: " << haptic_->contactTicks() << "\n"
+         << formatted("haptic_max_force_n: %.3f", haptic_->maxForceN()) << "\n";
+  }
+  haptic_.reset();  // stops the servo loop (zero force) before the window goes
   // GL objects go while their context is current: the window closes after this returns.
   overlay_.reset();
   stereo_.reset();
@@ -209,7 +223,7 @@ int WindowViewer::run(GlfwWindow& target) {
 }
 
 bool WindowViewer::animating() const {
-  return kiosk_ || request_.script || statistics_ > 0 || manipulator_.thrown() ||
+  return kiosk_ || haptic_ || request_.script || statistics_ > 0 || manipulator_.thrown() ||
          manipulator_.animating() || !message_.empty();
 }
 
@@ -240,6 +254,16 @@ void WindowViewer::handle(const interact::InputEvent& event, double now) {
     if (event.type == Type::KeyPress) handleViewerKey(event, now);
     if (event.key == key::Space) manipulator_.handle(event);
     return;
+  }
+  // With the simulated device the mouse is the hand: moving it moves the tip, the wheel pushes
+  // the tip in (so it does not zoom); dragging still turns the model.
+  if (haptic_ && haptic_->simulated()) {
+    if (event.type == Type::Scroll) {
+      haptic_->pushSimulatedTip(event.scrollY);
+      return;
+    }
+    if (event.type == Type::MouseMove || event.type == Type::ButtonPress)
+      cursorPosition_ = glm::dvec2(event.x, event.y);
   }
   manipulator_.handle(event);
 }
@@ -360,6 +384,7 @@ void WindowViewer::watchKioskModel(double now) {
   std::string why;
   const std::string name = std::filesystem::path(modelFile_).filename().string();
   if (loadScene({modelFile_}, why)) {
+    sceneChanged();
     manipulator_.home(bound_, manipulator_.aspect());
     showMessage("Showing " + name, now);
   } else {
@@ -372,6 +397,7 @@ void WindowViewer::setHealth(const interact::HealthKey& health, double now) {
   const sg::TissueMaterial material = sg::tissueMaterial(health.youngsModulusKPa);
   SetMaterialVisitor visitor(material);
   scene_->accept(visitor);
+  if (haptic_) haptic_->setMaterial(material);
   std::string text = health.preset.empty() ? "Liver stiffness" : "Liver " + health.preset;
   if (auto preset = sg::findTissuePreset(health.preset)) text += ": " + preset->description;
   text += formatted(" (%.1f kPa)", health.youngsModulusKPa);
@@ -401,7 +427,8 @@ void WindowViewer::drawFrame(double now) {
   camera_.viewMatrix = manipulator_.viewMatrix();
   camera_.fitClipPlanes(bound_);
   const glm::ivec4 viewport(0, 0, width, height);
-  stereo_->render(*renderer_, *scene_, camera_, viewport, request_.stereo);
+  stereo_->render(*renderer_, displayRoot_ ? *displayRoot_ : *scene_, camera_, viewport,
+                  request_.stereo);
   if (!stereoFallbackReported_ && stereo_->lastMode() != request_.stereo.mode) {
     stereoFallbackReported_ = true;
     err_ << "hes-view: this window has no quad-buffer stereo visual; drawing "
@@ -437,6 +464,17 @@ void WindowViewer::drawOverlay(int width, int height, double now) {
     const glm::vec2 size = overlay_->panelSize(helpLines());
     overlay_->addPanel({float(width) - size.x - margin, margin}, helpLines());
   }
+  if (haptic_ && haptic_->hasTick()) {
+    const sg::haptics::TickRecord& tick = haptic_->latest();
+    const glm::dvec4 clip = camera_.projectionMatrix(double(width) / height) * camera_.viewMatrix *
+                            glm::dvec4(tick.proxy, 1.0);
+    if (clip.w > 0.0) {
+      const glm::dvec2 ndc = glm::dvec2(clip) / clip.w;
+      const glm::vec2 at(float((ndc.x + 1.0) * 0.5 * width) + margin,
+                         float((1.0 - ndc.y) * 0.5 * height) - margin);
+      overlay_->addPanel(at, {formatted("%.2f N", tick.forceMagnitudeN)});
+    }
+  }
   std::string message = kiosk_ ? kiosk_->message() : message_;
   if (!kiosk_ && now > messageUntil_) message_.clear(), message.clear();
   if (!message.empty()) {
@@ -446,6 +484,79 @@ void WindowViewer::drawOverlay(int width, int height, double now) {
                        lines);
   }
   overlay_->draw();
+}
+
+bool WindowViewer::startHaptics(double now) {
+  std::ostringstream why;
+  haptic_ = HapticSession::open(registry_, request_.haptic, *scene_, why);
+  if (!haptic_) {
+    err_ << why.str();
+    if (!kiosk_) return false;
+    // A kiosk runs on without its device and says so.
+    showMessage("Haptic device not available", now);
+    return true;
+  }
+  cursor_ = std::make_unique<HapticCursor>(haptic_->tipRadius(), 10.0 * haptic_->tipRadius());
+  // The simulated tip starts under the middle of the window, in front of the model.
+  int w = 0, h = 0;
+  window().windowSize(w, h);
+  cursorPosition_ = glm::dvec2(w, h) * 0.5;
+  camera_.viewMatrix = manipulator_.viewMatrix();
+  placeSimulatedTip();
+  if (!haptic_->start(why)) {
+    err_ << why.str();
+    haptic_.reset();
+    cursor_.reset();
+    if (!kiosk_) return false;
+    showMessage("Haptic device not available", now);
+    return true;
+  }
+  out_ << "haptics: " << haptic_->uri() << ", " << haptic_->schedulingReport() << "\n";
+  return true;
+}
+
+void WindowViewer::placeSimulatedTip() {
+  if (!haptic_->simulated()) return;
+  int w = 0, h = 0;
+  window().windowSize(w, h);
+  // On the plane facing the camera at the front of the model's bounding sphere, so that the tip
+  // starts outside the organ and the wheel pushes it in.
+  const glm::dvec3 center = bound_.valid() ? bound_.center() : glm::dvec3(0.0);
+  const double radius = bound_.valid() ? bound_.radius() : 1.0;
+  const glm::dvec3 toward = glm::normalize(center - camera_.eye());
+  haptic_->moveSimulatedTip(camera_, cursorPosition_, {w, h}, center - toward * radius);
+}
+
+void WindowViewer::sceneChanged() {
+  displayRoot_ = sg::Group::create();
+  displayRoot_->addChild(scene_);
+  if (cursor_) displayRoot_->addChild(sg::ref_ptr<sg::Node>(&cursor_->node()));
+  if (haptic_) haptic_->setScene(*scene_);
+}
+
+void WindowViewer::updateHaptics(double now) {
+  if (!haptic_) return;
+  placeSimulatedTip();
+  haptic_->update();
+  if (!haptic_->connected() && !hapticLostReported_) {
+    hapticLostReported_ = true;
+    err_ << "hes-view: the haptic device " << haptic_->uri() << " was lost\n";
+    showMessage("Haptic device unplugged", now);
+  }
+  render::Indentation& dent = renderer_->settings.indentation;
+  dent.depth = 0.0;
+  if (!haptic_->hasTick()) return;
+  const sg::haptics::TickRecord& tick = haptic_->latest();
+  cursor_->update(tick.proxy, tick.forceN, tick.contact);
+  const glm::dvec3 into = tick.tip - tick.proxy;
+  const double depth = glm::length(into);
+  if (tick.contact && depth > 0.0) {
+    dent.center = tick.proxy;
+    dent.direction = into / depth;
+    // Drawn no deeper than the tip is wide: past that the half-space picture no longer holds.
+    dent.depth = std::min(depth, 2.0 * haptic_->tipRadius());
+    dent.tipRadius = haptic_->tipRadius();
+  }
 }
 
 void WindowViewer::takeScreenshot(const std::string& path, int width, int height) {

@@ -8,6 +8,8 @@
 #include <vector>
 
 #include "GlfwWindow.h"
+#include "HapticCursor.h"
+#include "HapticSession.h"
 #include "interact/InputScript.h"
 #include "interact/KioskController.h"
 #include "interact/TrackballManipulator.h"
@@ -29,6 +31,8 @@ struct WindowRequest {
   render::StereoSettings stereo;
   std::optional<interact::InputScript> script;
   std::string screenshotPrefix = "hes-view-screenshot-";  // c writes PREFIX<N>.png
+  // A haptic device URI (--haptic sim, hid[:VID:PID]); empty for none.
+  std::string haptic;
   // Kiosk mode: its settings; nullopt for the ordinary viewer.
   std::optional<interact::KioskConfig> kiosk;
 };
@@ -63,6 +67,10 @@ class WindowViewer {
   void takeScreenshot(const std::string& path, int width, int height);
   void showMessage(const std::string& text, double now);
   bool animating() const;
+  bool startHaptics(double now);
+  void updateHaptics(double now);
+  void placeSimulatedTip();
+  void sceneChanged();
 
   sg::Registry& registry_;
   WindowRequest request_;
@@ -72,6 +80,7 @@ class WindowViewer {
   std::ostream& err_;
 
   sg::ref_ptr<sg::Group> scene_;
+  sg::ref_ptr<sg::Group> displayRoot_;  // the scene and the haptic cursor
   sg::BoundingBox bound_;
   std::unique_ptr<render::Renderer> renderer_;
   std::unique_ptr<render::StereoRenderer> stereo_;
@@ -79,6 +88,10 @@ class WindowViewer {
   render::ViewCamera camera_;
   interact::TrackballManipulator manipulator_;
   std::unique_ptr<interact::KioskController> kiosk_;
+  std::unique_ptr<HapticSession> haptic_;
+  std::unique_ptr<HapticCursor> cursor_;
+  bool hapticLostReported_ = false;
+  glm::dvec2 cursorPosition_{0.0};
 
   int statistics_ = 0;  // 0 off, 1 frame rate, 2 the whole panel (s cycles, as osgviewer)
   bool help_ = false;

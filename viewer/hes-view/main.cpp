@@ -8,6 +8,7 @@
 #include "OffscreenCommand.h"
 #include "WindowCommand.h"
 #include "interact/KioskConfig.h"
+#include "sg/haptics/DeviceList.h"
 
 namespace {
 
@@ -63,6 +64,14 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(0, 16));
   app.add_flag("--no-vsync", noVsync, "draw as fast as possible, not at the display's rate");
 
+  std::string haptic;
+  bool listDevices = false;
+  app.add_option("--haptic", haptic,
+                 "a haptic device: sim (the mouse is the tip, the wheel pushes it in), or "
+                 "hid[:VID:PID[:SERIAL]]")
+      ->type_name("URI");
+  app.add_flag("--list-devices", listDevices, "list the haptic devices present and exit");
+
   bool noSpecular = false, noNormalMap = false;
   app.add_flag("--no-specular", noSpecular,
                "drop the shader's specular term (hes_SpecularEnabled 0), for comparison");
@@ -85,6 +94,8 @@ int main(int argc, char** argv) {
       ->type_name("MODE");
   CLI11_PARSE(app, argc, argv);
   kiosk = kioskOption->count() > 0;
+  if (listDevices)
+    return sg::haptics::listDevices(sg::Registry::instance(), std::cout, std::cerr, "hes-view");
 
   if (!std::isfinite(request.stereo.eyeSeparation) ||
       !std::isfinite(request.stereo.screenDistance)) {
@@ -123,6 +134,10 @@ int main(int argc, char** argv) {
       std::cerr << "hes-view: --offscreen needs the files to render\n";
       return 2;
     }
+    if (!haptic.empty()) {
+      std::cerr << "hes-view: --haptic needs a window (the tip follows the hand live)\n";
+      return 2;
+    }
     if (!parseSize("--offscreen", size, request.size)) return 2;
     return hes::runOffscreen(sg::Registry::instance(), request, std::cout, std::cerr);
   }
@@ -133,6 +148,7 @@ int main(int argc, char** argv) {
   window.normalMap = request.normalMap;
   window.stereo = request.stereo;
   window.screenshotPrefix = screenshotPrefix;
+  window.haptic = haptic;
   hes::ImageSize windowPixels;
   if (!parseSize("--window", windowSize, windowPixels)) return 2;
   window.window.width = windowPixels.width;

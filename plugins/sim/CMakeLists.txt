@@ -1,0 +1,1 @@
+hes_add_plugin(sim SOURCES SimDevice.cpp)
