@@ -124,7 +124,7 @@ TEST(GodObjectProxy, RestsInAConcaveCornerOnTwoAndThreePlanes) {
 
 TEST(GodObjectProxy, NeverEndsInsideASphereOverRandomPaths) {
   const HapticScene scene = hes_test::hapticScene(hes_test::icosphere(50.0, 3));
-  expectProxyNeverInside(scene, longMode() ? 1'000'000 : 100'000, 11);
+  expectProxyNeverInside(scene, 1'000'000, 11);
 }
 
 TEST(GodObjectProxy, NeverEndsInsideTheSampleOrganOverRandomPaths) {
@@ -137,7 +137,20 @@ TEST(GodObjectProxy, NeverEndsInsideTheSampleOrganOverRandomPaths) {
   const HapticScene scene = HapticScene::fromNode(*node);
   ASSERT_GT(scene.triangles().size(), 100u);
   // Scale the steps to the organ: the helper's are in millimetres, as the pipeline's meshes.
-  expectProxyNeverInside(scene, longMode() ? 1'000'000 : 50'000, 12);
+  expectProxyNeverInside(scene, 1'000'000, 12);
+}
+
+// The real liver surface of the shared data (a segmented liver, some 50,000 triangles, mm).
+TEST(GodObjectProxy, NeverEndsInsideTheRealLiverSurfaceOverRandomPaths) {
+  const auto file = hes_test::sharedData() / "liver-surface-msml" / "LiverSurface.stl";
+  if (!std::filesystem::exists(file)) GTEST_SKIP() << file << " is absent";
+  sg::NodeResult read = sg::Registry::instance().readNode(file);
+  ASSERT_TRUE(read.ok()) << read.message();
+  auto node = sg::HapticNode::create();
+  node->addChild(read.object());
+  const HapticScene scene = HapticScene::fromNode(*node);
+  ASSERT_GT(scene.triangles().size(), 1000u);
+  expectProxyNeverInside(scene, 1'000'000, 14);
 }
 
 // HES_HAPTICS_MODEL=liver.osgt: the same on a scene of one's own (its HapticNodes' triangles),

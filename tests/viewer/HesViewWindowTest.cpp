@@ -247,11 +247,13 @@ TEST_F(HesViewWindow, TheSimulatedTipTouchesTheModelAndPushesBack) {
     auto written = registry_.writeNode(*haptic, scene);
     ASSERT_TRUE(written.ok()) << written.message();
   }
-  auto poke = [&](const char* preset) {
+  auto poke = [&](const char* preset, std::vector<std::string> extra = {}) {
+    std::vector<std::string> args = {scene.string(), "--window", "640x480", "--haptic", "sim"};
+    args.insert(args.end(), extra.begin(), extra.end());
     return view(std::string("0.3 move 320 240\n0.4 key ") + preset +
                     "\n0.5 scroll 0 14\n0.7 scroll 0 14\n1.5 screenshot " + at("poke.png") +
                     "\n1.6 quit\n",
-                {scene.string(), "--window", "640x480", "--haptic", "sim"});
+                args);
   };
   auto number = [](const std::string& out, const std::string& key) {
     const auto at = out.find(key + ": ");
@@ -267,6 +269,14 @@ TEST_F(HesViewWindow, TheSimulatedTipTouchesTheModelAndPushesBack) {
   const auto hard = poke("5");
   ASSERT_EQ(hard.exitCode, 0) << hard.err;
   EXPECT_GT(number(hard.out, "haptic_max_force_n"), 2.0 * softForce) << hard.out;
+  // The patient's own value: 25 kPa given directly (the e key is no preset), or as the MR
+  // elastography shear modulus it comes from (E = 3 G).
+  const auto own = poke("e", {"--stiffness-kpa", "25"});
+  ASSERT_EQ(own.exitCode, 0) << own.err;
+  EXPECT_GT(number(own.out, "haptic_max_force_n"), 2.0 * softForce) << own.out;
+  const auto both =
+      hes_test::run(hesView(), {scene.string(), "--stiffness-kpa", "25", "--shear-kpa", "8"});
+  EXPECT_NE(both.exitCode, 0) << "--stiffness-kpa and --shear-kpa exclude each other";
 
   const auto none = view("0.3 quit\n", {scene.string(), "--haptic", "nosuch"});
   EXPECT_EQ(none.exitCode, 1);

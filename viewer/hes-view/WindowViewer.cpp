@@ -57,6 +57,7 @@ class SetMaterialVisitor : public sg::Visitor {
  public:
   explicit SetMaterialVisitor(const sg::TissueMaterial& material) : material_(material) {}
   using sg::Visitor::apply;
+  void apply(sg::Group& group) override { traverse(group); }
   void apply(sg::HapticNode& node) override {
     node.material = material_;
     ++count;
@@ -528,6 +529,10 @@ void WindowViewer::placeSimulatedTip() {
 }
 
 void WindowViewer::sceneChanged() {
+  if (request_.stiffnessKPa) {
+    SetMaterialVisitor visitor(sg::tissueMaterial(*request_.stiffnessKPa));
+    scene_->accept(visitor);
+  }
   displayRoot_ = sg::Group::create();
   displayRoot_->addChild(scene_);
   if (cursor_) displayRoot_->addChild(sg::ref_ptr<sg::Node>(&cursor_->node()));

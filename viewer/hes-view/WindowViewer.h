@@ -33,6 +33,9 @@ struct WindowRequest {
   std::string screenshotPrefix = "hes-view-screenshot-";  // c writes PREFIX<N>.png
   // A haptic device URI (--haptic sim, hid[:VID:PID]); empty for none.
   std::string haptic;
+  // The patient's own liver stiffness (--stiffness-kpa, or 3 x --shear-kpa), for every
+  // HapticNode of the scene in place of the file's; nullopt keeps the file's.
+  std::optional<double> stiffnessKPa;
   // Kiosk mode: its settings; nullopt for the ordinary viewer.
   std::optional<interact::KioskConfig> kiosk;
 };

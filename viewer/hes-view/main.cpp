@@ -9,6 +9,7 @@
 #include "WindowCommand.h"
 #include "interact/KioskConfig.h"
 #include "sg/haptics/DeviceList.h"
+#include "sg/nodes/TissuePresets.h"
 
 namespace {
 
@@ -71,6 +72,16 @@ int main(int argc, char** argv) {
                  "hid[:VID:PID[:SERIAL]]")
       ->type_name("URI");
   app.add_flag("--list-devices", listDevices, "list the haptic devices present and exit");
+  std::optional<double> stiffness, shear;
+  auto* stiffnessOption =
+      app.add_option("--stiffness-kpa", stiffness,
+                     "the patient's liver stiffness (Young's modulus, kPa, as FibroScan gives it) "
+                     "for every haptic node")
+          ->check(CLI::Range(0.1, 500.0));
+  app.add_option("--shear-kpa", shear,
+                 "the patient's shear modulus from MR elastography (kPa); E = 3 G")
+      ->check(CLI::Range(0.03, 170.0))
+      ->excludes(stiffnessOption);
 
   bool noSpecular = false, noNormalMap = false;
   app.add_flag("--no-specular", noSpecular,
@@ -149,6 +160,8 @@ int main(int argc, char** argv) {
   window.stereo = request.stereo;
   window.screenshotPrefix = screenshotPrefix;
   window.haptic = haptic;
+  if (stiffness) window.stiffnessKPa = *stiffness;
+  if (shear) window.stiffnessKPa = sg::youngsModulusFromShearKPa(*shear);
   hes::ImageSize windowPixels;
   if (!parseSize("--window", windowSize, windowPixels)) return 2;
   window.window.width = windowPixels.width;
