@@ -74,6 +74,33 @@ TEST(ServoLoop, HertzForceThroughTheLoop) {
   EXPECT_EQ(rig.device->lastForce(), r.forceN);
 }
 
+// A health key: setMaterial() changes the stiffness at the next ticks without a new snapshot,
+// so the proxy stays in contact (a snapshot swap would restart it at the tip, inside, at zero).
+TEST(ServoLoop, MaterialOverrideChangesTheForceAndKeepsTheContact) {
+  WallRig rig(0.0, 5.0, 0.0);
+  std::int64_t t = kMs;
+  rig.at(t, {0, 0, 0.01});
+  for (double z = 0.01; z > -0.003; z -= 0.00005)
+    rig.at(t += kMs, {0, 0, z});
+  TickRecord soft;
+  for (int i = 0; i < 5; ++i)
+    soft = rig.at(t += kMs, {0, 0, -0.003});
+  ASSERT_TRUE(soft.contact);
+  rig.loop->setMaterial(sg::tissueMaterial(25.0));
+  TickRecord hard;
+  for (int i = 0; i < 200; ++i)  // the slew limit lets the force rise over some ticks
+    hard = rig.at(t += kMs, {0, 0, -0.003});
+  ASSERT_TRUE(hard.contact);
+  const double expected = HertzContact::hertzForce(25.0, 0.49, rig.config.tipRadiusM, 0.003);
+  EXPECT_NEAR(hard.forceN.z, expected, 1e-3 * expected);
+  EXPECT_NEAR(hard.forceN.z / soft.forceN.z, 5.0, 0.01);
+  rig.loop->clearMaterial();
+  TickRecord back;
+  for (int i = 0; i < 200; ++i)
+    back = rig.at(t += kMs, {0, 0, -0.003});
+  EXPECT_NEAR(back.forceN.z, soft.forceN.z, 1e-3 * soft.forceN.z);
+}
+
 TEST(ServoLoop, NoForceJumpAtFirstContact) {
   WallRig rig;
   std::int64_t t = kMs;
