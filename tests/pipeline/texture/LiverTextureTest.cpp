@@ -234,16 +234,15 @@ TEST(LiverTexture, RefusesBadOptionsWithAMessage) {
   EXPECT_FALSE(tx::LiverTexture::validate(small(tx::LiverTextureOptions::kMaxWidth)));
 }
 
-// Prints the figure for the report; the limit only catches something far off (other work may
-// share the machine).
-TEST(LiverTexture, DefaultPairTime) {
+// Prints the time for the report (speed is the benchmark's business: nothing timed is asserted).
+TEST(LiverTexture, DefaultPairSize) {
   const auto start = std::chrono::steady_clock::now();
   auto set = tx::LiverTexture(tx::LiverTextureOptions{}).makeImages();
   const double ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   std::printf("1024x%d colour + normal map: %.1f ms\n", set->color->height, ms);
   EXPECT_EQ(set->color->height, 1774);
-  EXPECT_LT(ms, 5000.0);
+  EXPECT_EQ(set->normalMap->height, set->color->height);
 }
 
 // The ends of the lobule range and the smallest width still make a symmetric pattern.

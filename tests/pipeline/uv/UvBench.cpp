@@ -55,6 +55,9 @@ int main() {
   report("sphere_20480_320", hpm, hes_test::icoSphere(2, 61.0, 0.0, 1, turn));
   report("sphere_20480_1280", hpm, hes_test::icoSphere(3, 60.5, 0.0, 1, turn));
   report("sphere_20480_5120", hpm, hes_test::icoSphere(4, 60.2, 0.0, 1, turn));
+  // As fine as the HPM: the paper's scan of every coarse vertex per fine vertex grows with it,
+  // the rays' search does not.
+  report("sphere_20480_20480", hpm, hes_test::icoSphere(5, 60.1, 0.0, 1, turn));
   auto liver = hes_test::liverMeshes(std::string(HES_BENCH_SHARED_DATA) +
                                      "/chaos-mr-t2spir-1/liver_mask.mha");
   if (liver) {

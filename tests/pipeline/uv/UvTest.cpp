@@ -168,17 +168,3 @@ TEST(UvPaper, LeavesSolidColoursWhereTheRaysMethodLeavesNone) {
   // Triangles spanning two coarse triangles' frames are badly stretched.
   EXPECT_GT(metrics.stretchMax, 10.0);
 }
-
-TEST(UvPaper, IsSlowerOnABiggerCoarseMesh) {
-  // As fine as the HPM: the paper's scan of every coarse vertex per fine vertex grows with it.
-  hp::TriMesh lpm = hes_test::icoSphere(5, 60.1, 0.0, 1, hes_test::rotation({0.3, 1.0, 0.2}, 0.7));
-  double ms[2] = {1e300, 1e300};
-  for (int round = 0; round < 2; ++round)
-    for (auto method : {hp::UvMethod::Rays, hp::UvMethod::Paper}) {
-      hp::TriMesh mesh = spheres().hpm;
-      auto report = textured(mesh, lpm, method);
-      double& best = ms[method == hp::UvMethod::Rays ? 0 : 1];
-      best = std::min(best, report.ms);
-    }
-  EXPECT_GT(ms[1], 1.5 * ms[0]) << "rays " << ms[0] << " ms, paper " << ms[1] << " ms";
-}
