@@ -36,4 +36,5 @@ add_subdirectory(phantom)
 find_package(nlohmann_json REQUIRED)
 target_link_libraries(pipeline PRIVATE nlohmann_json::nlohmann_json)
 
+add_subdirectory(liver)
 add_subdirectory(tools/hes-pipeline)

@@ -1,5 +1,6 @@
 add_subdirectory(render)
 add_subdirectory(interact)
+add_subdirectory(seeds)
 add_subdirectory(hes-conv)
 add_subdirectory(hes-view)
 add_subdirectory(hes-haptics)

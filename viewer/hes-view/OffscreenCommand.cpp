@@ -4,9 +4,8 @@
 #include <iomanip>
 
 #include "FrameTimes.h"
+#include "OffscreenGl.h"
 #include "SceneFiles.h"
-#include "render/EglSurfacelessContext.h"
-#include "render/FramebufferTarget.h"
 #include "render/Renderer.h"
 #include "render/StereoRenderer.h"
 #include "render/ViewCamera.h"
@@ -35,28 +34,13 @@ int runOffscreen(sg::Registry& registry, const OffscreenRequest& request, std::o
   if (!scene) return 1;
   const double loadMs = msSince(loadStart);
 
-  auto context = render::EglSurfacelessContext::create();
-  if (auto* why = std::get_if<std::string>(&context)) {
-    err << "hes-view: no offscreen OpenGL context: " << *why << "\n";
-    return 1;
-  }
-  auto target = render::FramebufferTarget::create(request.size.width, request.size.height);
-  if (auto* why = std::get_if<std::string>(&target)) {
-    err << "hes-view: " << *why << "\n";
-    return 1;
-  }
-  auto made = render::Renderer::create();
-  if (auto* why = std::get_if<std::string>(&made)) {
-    err << "hes-view: " << *why << "\n";
-    return 1;
-  }
-  render::Renderer& renderer = *std::get<std::unique_ptr<render::Renderer>>(made);
+  std::unique_ptr<OffscreenGl> gl = OffscreenGl::create(request.size, err);
+  if (!gl) return 1;
+  render::Renderer& renderer = *gl->renderer;
   renderer.settings.specular = request.specular;
   renderer.settings.normalMap = request.normalMap;
-  render::FramebufferTarget& fbo = *std::get<std::unique_ptr<render::FramebufferTarget>>(target);
-
+  render::FramebufferTarget& fbo = *gl->target;
   const glm::ivec4 viewport(0, 0, request.size.width, request.size.height);
-  fbo.bind();
 
   const render::StereoSettings& stereo = request.stereo;
   std::unique_ptr<render::StereoRenderer> stereoRenderer;

@@ -46,8 +46,32 @@ const std::vector<std::string>& helpLines() {
       "[ / ]           screen distance",
       "e               swap eyes",
       "c               screenshot",
+      "b               back to the slices (after a run from them)",
       "? or h          this help",
       "Esc             quit",
+  };
+  return lines;
+}
+
+// The seed view's keys (? or h over the slices).
+const std::vector<std::string>& seedHelpLines() {
+  static const std::vector<std::string> lines = {
+      "hes-view keys: the seed view",
+      "",
+      "click a slice       place a seed there (three)",
+      "drag a seed         move it",
+      "right click a seed  remove it (Backspace: the last)",
+      "wheel, PgUp/PgDn    next / previous slice",
+      "shift or right drag window and level",
+      "r                   window and level reset",
+      "Left / Right        lower threshold down / up",
+      "Down / Up           upper threshold down / up",
+      "  with shift        ten times the step",
+      "t                   tint on/off",
+      "Enter               run the pipeline",
+      "Esc                 cancel the run; quit",
+      "c                   screenshot",
+      "? or h              this help",
   };
   return lines;
 }
@@ -125,6 +149,14 @@ bool WindowViewer::loadScene(const std::vector<std::string>& files, std::string&
 }
 
 bool WindowViewer::load() {
+  if (request_.clinic) {
+    clinic_ = ClinicFlow::open(registry_, *request_.clinic, err_);
+    if (!clinic_) return false;
+    scene_ = sg::Group::create();
+    bound_ = sg::BoundingBox();
+    showingSlices_ = true;
+    return true;
+  }
   std::vector<std::string> files = request_.files;
   if (request_.kiosk && !request_.kiosk->model.empty()) files = {request_.kiosk->model.string()};
   if (request_.kiosk) {
@@ -164,10 +196,12 @@ bool WindowViewer::setUpGl() {
   window().framebufferSize(width, height);
   // Text at a size people read from a kiosk's distance too: 1/40 of the height, 14 px at least.
   auto overlay = render::TextOverlay::create(std::max(14, height / 40));
-  if (auto* why = std::get_if<std::string>(&overlay))
-    err_ << "hes-view: warning: no on-screen text: " << *why << "\n";
-  else
+  if (auto* why = std::get_if<std::string>(&overlay)) {
+    err_ << "hes-view: " << (clinic_ ? "" : "warning: ") << "no on-screen text: " << *why << "\n";
+    if (clinic_) return false;  // the seed view's figures are text
+  } else {
     overlay_ = std::move(std::get<std::unique_ptr<render::TextOverlay>>(overlay));
+  }
   return true;
 }
 
@@ -179,11 +213,13 @@ int WindowViewer::run(GlfwWindow& target) {
   manipulator_.setViewport(std::max(1, windowWidth), std::max(1, windowHeight));
   manipulator_.fovyDegrees = camera_.fovyDegrees;
   manipulator_.home(bound_, manipulator_.aspect());
+  if (clinic_) clinic_->view().resize(std::max(1, windowWidth), std::max(1, windowHeight));
   const double start = window().time();
   if (request_.kiosk)
     kiosk_ = std::make_unique<interact::KioskController>(*request_.kiosk, manipulator_, start);
   if (!pendingLoadMessage_.empty()) showMessage(pendingLoadMessage_, start);
-  if (!request_.haptic.empty() && !startHaptics(start)) {
+  // In the clinic flow the device starts with the model, once the run has made it.
+  if (!request_.haptic.empty() && !showingSlices_ && !startHaptics(start)) {
     overlay_.reset();
     stereo_.reset();
     renderer_.reset();
@@ -194,12 +230,16 @@ int WindowViewer::run(GlfwWindow& target) {
   while (!quit_ && !window().shouldClose()) {
     // Wait for input when nothing moves; a kiosk and a script always run on.
     const bool busy = redraw_ || animating();
-    for (const interact::InputEvent& event : window().pollEvents(busy ? 0.0 : 0.25))
+    // A run in the background redraws its progress ten times a second, leaving the CPU to it.
+    const bool running = clinic_ && clinic_->job().running();
+    for (const interact::InputEvent& event :
+         window().pollEvents(busy ? 0.0 : (running ? 0.1 : 0.25)))
       handle(event, event.time);
     for (unsigned c : window().takeCharacters())
       handleCharacter(c);
     const double now = window().time();
     if (request_.script) runScript(now);
+    pollClinic(now);
     if (kiosk_) {
       watchKioskModel(now);
       kiosk_->update(now);
@@ -234,6 +274,11 @@ void WindowViewer::handle(const interact::InputEvent& event, double now) {
     int w = 0, h = 0;
     window().windowSize(w, h);
     manipulator_.setViewport(std::max(1, w), std::max(1, h));
+    if (clinic_) clinic_->view().resize(std::max(1, w), std::max(1, h));
+    return;
+  }
+  if (showingSlices_) {
+    handleClinic(event, now);
     return;
   }
   if (kiosk_) {
@@ -302,6 +347,9 @@ void WindowViewer::handleViewerKey(const interact::InputEvent& event, double now
     case key::A + ('h' - 'a'):
       help_ = !help_;
       break;
+    case key::A + ('b' - 'a'):
+      if (clinic_) backToSlices(now);
+      break;
     case key::A + ('e' - 'a'):
       stereo.swapEyes = !stereo.swapEyes;
       showMessage(std::string("Eyes ") + (stereo.swapEyes ? "swapped" : "not swapped"), now);
@@ -353,7 +401,18 @@ void WindowViewer::handleCharacter(unsigned character) {
 
 void WindowViewer::runScript(double now) {
   if (scriptStart_ < 0.0) scriptStart_ = now;
-  for (const interact::ScriptStep& step : request_.script->takeDue(now - scriptStart_)) {
+  const bool running = clinic_ && clinic_->job().running();
+  if (scriptAwaiting_) {
+    if (running) return;
+    scriptAwaiting_ = false;
+    scriptStart_ += now - awaitStart_;
+  }
+  std::deque<interact::ScriptStep> steps = std::exchange(deferredSteps_, {});
+  for (interact::ScriptStep& step : request_.script->takeDue(now - scriptStart_))
+    steps.push_back(std::move(step));
+  while (!steps.empty()) {
+    const interact::ScriptStep step = steps.front();
+    steps.pop_front();
     switch (step.kind) {
       case interact::ScriptStep::Kind::Event: {
         interact::InputEvent event = step.event;
@@ -367,6 +426,15 @@ void WindowViewer::runScript(double now) {
       case interact::ScriptStep::Kind::Screenshot:
         pendingScreenshots_.push_back(step.path);
         break;
+      case interact::ScriptStep::Kind::Await:
+        if (clinic_ && clinic_->job().running()) {
+          scriptAwaiting_ = true;
+          awaitStart_ = now;
+          deferredSteps_ = std::move(steps);
+          redraw_ = true;
+          return;
+        }
+        break;
       case interact::ScriptStep::Kind::Quit:
         // Screenshots asked for at the same time are taken by the last frame.
         quitAfterFrame_ = true;
@@ -374,6 +442,88 @@ void WindowViewer::runScript(double now) {
     }
   }
   redraw_ = true;
+}
+
+void WindowViewer::handleClinic(const interact::InputEvent& event, double now) {
+  LiverJobThread& job = clinic_->job();
+  if (event.type == Type::KeyPress) {
+    switch (event.key) {
+      case key::Escape:
+        if (job.running()) {
+          job.cancel();
+          showMessage("Cancelling the run", now);
+        } else {
+          quit_ = true;
+        }
+        return;
+      case key::A + ('c' - 'a'):
+      case key::A + ('h' - 'a'):
+      case key::F:
+        handleViewerKey(event, now);
+        return;
+      default:
+        break;
+    }
+  }
+  if (job.running() && event.isKey()) return;  // the choice is fixed while it runs
+  if (clinic_->view().handle(event) == seeds::SeedAction::Run) {
+    std::string why;
+    if (clinic_->start(why)) {
+      out_ << "clinic_run: started\n";
+      showMessage("Running the pipeline", now);
+    } else {
+      showMessage(why, now);
+    }
+  }
+}
+
+void WindowViewer::pollClinic(double now) {
+  if (!clinic_) return;
+  LiverJobThread& job = clinic_->job();
+  if (job.running()) {
+    redraw_ = true;
+    return;
+  }
+  std::optional<liver::LiverJobResult> result = job.takeResult();
+  if (!result) return;
+  redraw_ = true;
+  if (result->cancelled) {
+    out_ << "clinic_run: cancelled\n";
+    showMessage("Run cancelled: nothing was written", now);
+    return;
+  }
+  if (result->error) {
+    out_ << "clinic_run: failed\n";
+    err_ << "hes-view: " << result->error->format() << "\n";
+    showMessage("The run failed: " + result->error->message, now);
+    return;
+  }
+  out_ << "clinic_run: done\n"
+       << "clinic_model: " << result->sceneFile.string() << "\n"
+       << "clinic_mask: " << result->maskFile.string() << "\n"
+       << "clinic_case: " << result->caseFile.string() << "\n";
+  std::string why;
+  if (!loadScene({result->sceneFile.string()}, why)) {
+    err_ << why << "\n";
+    showMessage("The model could not be loaded", now);
+    return;
+  }
+  showingSlices_ = false;
+  manipulator_.home(bound_, manipulator_.aspect());
+  sceneChanged();
+  if (!request_.haptic.empty() && !haptic_ && !startHaptics(now))
+    showMessage("Haptic device not available", now);
+  else
+    showMessage("The model of " + clinic_->request().out + " (b: back to the slices)", now);
+}
+
+void WindowViewer::backToSlices(double now) {
+  haptic_.reset();  // zero force before the model goes
+  cursor_.reset();
+  renderer_->settings.indentation.depth = 0.0;
+  showingSlices_ = true;
+  sceneChanged();
+  showMessage("Move the seeds or the window and press Enter to run again", now);
 }
 
 void WindowViewer::watchKioskModel(double now) {
@@ -410,6 +560,10 @@ void WindowViewer::showMessage(const std::string& text, double now) {
     kiosk_->showMessage(text, now);
     return;
   }
+  if (showingSlices_ && clinic_) {
+    clinic_->view().setMessage(text);  // the seed view's own line, beside its own messages
+    return;
+  }
   message_ = text;
   messageUntil_ = now + 3.0;
 }
@@ -419,6 +573,10 @@ void WindowViewer::drawFrame(double now) {
   int width = 0, height = 0;
   window().framebufferSize(width, height);
   if (width <= 0 || height <= 0) return;  // minimised
+  if (showingSlices_ && overlay_) {
+    drawSlices(width, height, now);
+    return;
+  }
   if (lastFrameStart_ >= 0.0) {
     frameMs_.push_back((now - lastFrameStart_) * 1000.0);
     if (frameMs_.size() > kFramesAveraged) frameMs_.pop_front();
@@ -438,6 +596,34 @@ void WindowViewer::drawFrame(double now) {
   for (const std::string& warning : renderer_->takeWarnings())
     err_ << "hes-view: warning: " << warning << "\n";
   drawOverlay(width, height, now);
+  finishFrame(width, height);
+}
+
+void WindowViewer::drawSlices(int width, int height, double now) {
+  seeds::SeedPickingView& view = clinic_->view();
+  const LiverJobThread& job = clinic_->job();
+  if (job.running()) {
+    const JobProgress progress = job.progress();
+    view.setProgress(seeds::Progress{
+        progress.overall(),
+        job.cancelRequested() ? "Cancelling" : progress.label() + "   Esc cancels"});
+  } else {
+    view.setProgress(std::nullopt);
+  }
+  view.draw(*renderer_, *overlay_, width, height, now);
+  for (const std::string& warning : renderer_->takeWarnings())
+    err_ << "hes-view: warning: " << warning << "\n";
+  if (help_) {
+    overlay_->begin({width, height});
+    const float margin = float(overlay_->pixelSize());
+    const glm::vec2 size = overlay_->panelSize(seedHelpLines());
+    overlay_->addPanel({float(width) - size.x - margin, margin}, seedHelpLines());
+    overlay_->draw();
+  }
+  finishFrame(width, height);
+}
+
+void WindowViewer::finishFrame(int width, int height) {
   for (const std::string& path : pendingScreenshots_)
     takeScreenshot(path, width, height);
   pendingScreenshots_.clear();

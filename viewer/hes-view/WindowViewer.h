@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "ClinicFlow.h"
 #include "GlfwWindow.h"
 #include "HapticCursor.h"
 #include "HapticSession.h"
@@ -38,6 +39,9 @@ struct WindowRequest {
   std::optional<double> stiffnessKPa;
   // Kiosk mode: its settings; nullopt for the ordinary viewer.
   std::optional<interact::KioskConfig> kiosk;
+  // The clinic flow (--dicom, --volume, --case): the series' slices to place seeds on, then the
+  // model the run makes from them; nullopt to show `files`.
+  std::optional<ClinicRequest> clinic;
 };
 
 // The windowed viewer: one scene in a GLFW window, a trackball manipulator, osgviewer's keys,
@@ -67,6 +71,8 @@ class WindowViewer {
   void setHealth(const interact::HealthKey& health, double now);
   void drawFrame(double now);
   void drawOverlay(int width, int height, double now);
+  void drawSlices(int width, int height, double now);
+  void finishFrame(int width, int height);
   void takeScreenshot(const std::string& path, int width, int height);
   void showMessage(const std::string& text, double now);
   bool animating() const;
@@ -74,6 +80,9 @@ class WindowViewer {
   void updateHaptics(double now);
   void placeSimulatedTip();
   void sceneChanged();
+  void handleClinic(const interact::InputEvent& event, double now);
+  void pollClinic(double now);
+  void backToSlices(double now);
 
   sg::Registry& registry_;
   WindowRequest request_;
@@ -94,6 +103,12 @@ class WindowViewer {
   std::unique_ptr<HapticSession> haptic_;
   std::unique_ptr<HapticCursor> cursor_;
   bool hapticLostReported_ = false;
+  std::unique_ptr<ClinicFlow> clinic_;
+  bool showingSlices_ = false;  // the clinic flow's seed view, not the model
+  // A script's `await`: its clock stops while the run goes; the steps taken with it wait too.
+  bool scriptAwaiting_ = false;
+  double awaitStart_ = 0.0;
+  std::deque<interact::ScriptStep> deferredSteps_;
   glm::dvec2 cursorPosition_{0.0};
 
   int statistics_ = 0;  // 0 off, 1 frame rate, 2 the whole panel (s cycles, as osgviewer)

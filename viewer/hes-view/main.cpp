@@ -3,15 +3,29 @@
 
 #include <CLI/CLI.hpp>
 #include <cmath>
+#include <cstdio>
 #include <iostream>
+#include <optional>
 
 #include "OffscreenCommand.h"
+#include "OffscreenSlices.h"
 #include "WindowCommand.h"
 #include "interact/KioskConfig.h"
 #include "sg/haptics/DeviceList.h"
 #include "sg/nodes/TissuePresets.h"
 
 namespace {
+
+// "i,j,k" with integers.
+std::optional<glm::ivec3> parseSeed(const std::string& text) {
+  glm::ivec3 seed;
+  char comma1 = 0, comma2 = 0, rest = 0;
+  if (std::sscanf(text.c_str(), "%d %c %d %c %d %c", &seed.x, &comma1, &seed.y, &comma2, &seed.z,
+                  &rest) != 5 ||
+      comma1 != ',' || comma2 != ',')
+    return std::nullopt;
+  return seed;
+}
 
 bool parseSize(const std::string& option, const std::string& text, hes::ImageSize& out) {
   auto parsed = hes::ImageSize::parse(text);
@@ -64,6 +78,40 @@ int main(int argc, char** argv) {
   app.add_option("--samples", samples, "multisampling of the window (default 4, 0 for none)")
       ->check(CLI::Range(0, 16));
   app.add_flag("--no-vsync", noVsync, "draw as fast as possible, not at the display's rate");
+
+  hes::ClinicRequest clinic;
+  clinic.program = argv[0];
+  std::vector<std::string> seedTexts;
+  bool runOffscreenFlow = false;
+  auto* dicomOption =
+      app.add_option("--dicom", clinic.dicom,
+                     "the clinic flow: show the series' three slices to place three seeds and "
+                     "set the threshold window, then Enter runs the pipeline (README: The "
+                     "clinic flow)")
+          ->type_name("DIR");
+  auto* volumeOption = app.add_option("--volume", clinic.volume, "the clinic flow on a MetaImage")
+                           ->type_name("FILE")
+                           ->excludes(dicomOption);
+  auto* caseOption =
+      app.add_option("--case", clinic.caseDir,
+                     "the clinic flow on a case folder, starting from its case.json's seeds and "
+                     "window (also the case.json a run writes)")
+          ->type_name("DIR")
+          ->excludes(dicomOption)
+          ->excludes(volumeOption);
+  app.add_option("--series", clinic.series, "SeriesInstanceUID when the folder holds several");
+  app.add_option("--seed", seedTexts, "a seed voxel i,j,k to start from (up to three times)")
+      ->type_name("I,J,K");
+  app.add_option("--lower", clinic.lower, "the threshold window's lower end to start from");
+  app.add_option("--upper", clinic.upper, "the threshold window's upper end to start from");
+  app.add_option("--out", clinic.out,
+                 "where a run from the seed view writes the model (default out/liver)")
+      ->type_name("DIR");
+  app.add_option("--preset", clinic.preset,
+                 "the pipeline's parameters: a preset name or JSON file (default: the case's, else "
+                 "paper)");
+  app.add_flag("--run", runOffscreenFlow,
+               "with --offscreen: run the pipeline on the given seeds and window, as Enter does");
 
   std::string haptic;
   bool listDevices = false;
@@ -135,6 +183,48 @@ int main(int argc, char** argv) {
   request.normalMap = !noNormalMap;
   request.files = files;
 
+  const bool flow = dicomOption->count() + volumeOption->count() + caseOption->count() > 0;
+  if (flow) {
+    if (!files.empty() || kiosk) {
+      std::cerr << "hes-view: --dicom, --volume and --case show a series to place seeds on; "
+                   "give no model files and no --kiosk with them\n";
+      return 2;
+    }
+    if (seedTexts.size() > 3) {
+      std::cerr << "hes-view: at most three --seed\n";
+      return 2;
+    }
+    for (const std::string& text : seedTexts) {
+      auto seed = parseSeed(text);
+      if (!seed) {
+        std::cerr << "hes-view: --seed takes a voxel as i,j,k, not '" << text << "'\n";
+        return 2;
+      }
+      clinic.seeds.push_back(*seed);
+    }
+  } else if (!seedTexts.empty() || clinic.lower || clinic.upper || runOffscreenFlow) {
+    std::cerr << "hes-view: --seed, --lower, --upper and --run go with --dicom, --volume or "
+                 "--case\n";
+    return 2;
+  }
+  if (runOffscreenFlow && size.empty()) {
+    std::cerr << "hes-view: --run goes with --offscreen (in a window, Enter runs)\n";
+    return 2;
+  }
+
+  if (!size.empty() && flow) {
+    if (!scriptFile.empty() || !haptic.empty() || request.stereo.stereo()) {
+      std::cerr << "hes-view: the seed view offscreen takes no --script, --haptic or --stereo\n";
+      return 2;
+    }
+    hes::OffscreenSlicesRequest slices;
+    slices.clinic = clinic;
+    slices.output = request.output;
+    slices.run = runOffscreenFlow;
+    if (!parseSize("--offscreen", size, slices.size)) return 2;
+    return hes::runOffscreenSlices(sg::Registry::instance(), slices, std::cout, std::cerr);
+  }
+
   if (!size.empty()) {
     if (kiosk || !scriptFile.empty()) {
       std::cerr << "hes-view: --offscreen renders frames without input; --kiosk and --script "
@@ -190,6 +280,8 @@ int main(int argc, char** argv) {
                    "in its config\n";
       return 2;
     }
+  } else if (flow) {
+    window.clinic = clinic;
   } else if (files.empty()) {
     std::cerr << "hes-view: no file to show (hes-view FILE...; --help lists the options)\n";
     return 2;

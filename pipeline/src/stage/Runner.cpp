@@ -78,6 +78,10 @@ void hashBytes(std::uint64_t& hash, const std::string& bytes) {
 
 }  // namespace
 
+sg::Diagnostic cancelledError(const std::string& where) {
+  return sg::Diagnostic::inFile(where, "the run was cancelled");
+}
+
 bool holdsType(const sg::Object* object, DataType type) {
   return hasType(object, type);
 }
@@ -235,6 +239,12 @@ RunOutcome runChain(const std::vector<sg::ref_ptr<Stage>>& stages,
   sg::ref_ptr<sg::Object> current = initial;
   for (std::size_t n = 0; n < stages.size(); ++n) {
     Stage& stage = *stages[n];
+    if (observer.cancelled()) {
+      outcome.error =
+          cancelledError("before stage " + std::to_string(n + 1) + " '" + stage.name() + "'");
+      outcome.cancelled = true;
+      break;
+    }
     observer.stageStarted(n, stages.size(), stage.name());
     const auto t0 = Clock::now();
     StageInputs inputs;
@@ -254,7 +264,9 @@ RunOutcome runChain(const std::vector<sg::ref_ptr<Stage>>& stages,
     outcome.warnings.insert(outcome.warnings.end(), result.warnings.begin(), result.warnings.end());
     outcome.stages.push_back({stage.name(), took, result.counts, resolved[n], ""});
     if (result.error) {
-      outcome.error = result.error;
+      // A stage that stopped because it was asked to reports it the same way as the runner.
+      outcome.cancelled = observer.cancelled();
+      outcome.error = outcome.cancelled ? cancelledError(stage.name()) : result.error;
       break;
     }
     current = result.output;

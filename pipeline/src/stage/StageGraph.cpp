@@ -62,6 +62,11 @@ RunOutcome runGraph(const std::vector<GraphStep>& steps, RunObserver& observer, 
   }
   for (std::size_t n = 0; n < steps.size(); ++n) {
     Stage& stage = *steps[n].stage;
+    if (observer.cancelled()) {
+      outcome.error = cancelledError("before " + describe(steps, n));
+      outcome.cancelled = true;
+      break;
+    }
     const ParameterValues resolved = std::get<ParameterValues>(stage.resolve(steps[n].parameters));
     observer.stageStarted(n, steps.size(), stage.name());
     const auto t0 = Clock::now();
@@ -84,13 +89,14 @@ RunOutcome runGraph(const std::vector<GraphStep>& steps, RunObserver& observer, 
     outcome.warnings.insert(outcome.warnings.end(), result.warnings.begin(), result.warnings.end());
     outcome.stages.push_back({stage.name(), took, result.counts, resolved, steps[n].role});
     if (result.error) {
-      outcome.error = result.error;
+      outcome.cancelled = observer.cancelled();
+      outcome.error = outcome.cancelled ? cancelledError(describe(steps, n)) : result.error;
       break;
     }
     outcome.outputs.push_back(result.output);
     if (!keepOutputs) {
       for (std::size_t from : steps[n].inputs) {
-        if (lastUse[from] == n) outcome.outputs[from] = nullptr;
+        if (lastUse[from] == n && !steps[from].keepOutput) outcome.outputs[from] = nullptr;
       }
     }
   }

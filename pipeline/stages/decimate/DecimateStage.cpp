@@ -71,6 +71,7 @@ class DecimateStage : public Stage {
       options.targetTriangles = std::size_t(*triangles);
       options.method = *method;
       options.progress = [&progress](double f) { progress.progress(f); };
+      options.cancelled = [&progress] { return progress.cancelled(); };
       progress.progress(0.0);
 
       auto output = SurfaceMesh::create();

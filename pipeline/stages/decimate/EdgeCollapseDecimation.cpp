@@ -120,8 +120,13 @@ class Decimation {
       collapse(h, p);
       faces -= 2;
       ++report.collapses;
-      if (options_.progress && report.collapses % progressEvery == 0)
-        options_.progress(double(report.collapses) / double(needed));
+      if (report.collapses % progressEvery == 0) {
+        if (options_.progress) options_.progress(double(report.collapses) / double(needed));
+        if (options_.cancelled && options_.cancelled()) {
+          report.trianglesOut = faces;
+          return error("cancelled");
+        }
+      }
     }
     report.trianglesOut = faces;
     return std::nullopt;
@@ -306,8 +311,8 @@ std::variant<DecimationReport, sg::Diagnostic> EdgeCollapseDecimation::run(TriMe
     report.volumeOut = enclosedVolumeMm3(mesh, decimation.centre());
   }
   refreshNormals(mesh);
+  if (failed) return *failed;  // not done: no 1.0 (a cancelled run's bar stays where it stopped)
   if (options_.progress) options_.progress(1.0);
-  if (failed) return *failed;
   return report;
 }
 

@@ -35,6 +35,8 @@ struct DecimationOptions {
   double minNormalCosine = 0.2;
   // Told the fraction of the collapses done (0..1); may be empty.
   std::function<void(double)> progress;
+  // Asked with every progress report; true stops the decimation with an error. May be empty.
+  std::function<bool()> cancelled;
 };
 
 struct DecimationReport {

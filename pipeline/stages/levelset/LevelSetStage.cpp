@@ -122,6 +122,7 @@ class LevelSetStage : public Stage {
       }
       progress.progress(0.0);
       p.progress = [&progress](double f) { progress.progress(f); };
+      p.cancelled = [&progress] { return progress.cancelled(); };
       LevelSetReport report;
       auto segmented = segmentThresholdLevelSet(*image, p, &report);
       for (const auto& warning : report.warnings) {

@@ -94,9 +94,11 @@ class NarrowBandEvolution {
            (p.propagationWeight + 2.0 * p.curvatureWeight / hmin);
   }
 
-  void run(Mask& inside, LevelSetReport& report) {
+  // False when p.cancelled() stopped it (`inside` is then left as it was).
+  bool run(Mask& inside, LevelSetReport& report) {
     int threads = std::max(1, p_.threads);
     for (int it = 0; it < p_.maxIterations;) {
+      if (p_.cancelled && p_.cancelled()) return false;
       phi_ = signedDistance(inside, dims_, h_, threads);
       buildBand();
       double rms = 0.0;
@@ -104,6 +106,7 @@ class NarrowBandEvolution {
         rms = step(threads);
         report.iterations = it + 1;
         if (p_.progress) p_.progress(0.4 + 0.5 * double(it + 1) / double(p_.maxIterations));
+        if (p_.cancelled && p_.cancelled()) return false;
         report.lastRmsChange = rms;
         if (rms < p_.maxRmsChange) break;
       }
@@ -111,6 +114,7 @@ class NarrowBandEvolution {
         inside[q] = phi_[q] < 0.0f ? 1 : 0;
       if (rms < p_.maxRmsChange) break;
     }
+    return true;
   }
 
  private:
@@ -288,6 +292,9 @@ std::variant<sg::ref_ptr<LabelVolume>, sg::Diagnostic> segmentThresholdLevelSet(
       levelset::gaussianSmooth(image.voxels, dims, h, p.smoothingSigmaMm, threads);
   report.smoothingMs = msSince(clock);
   if (p.progress) p.progress(0.15);
+  const auto cancelled = [&p] { return p.cancelled && p.cancelled(); };
+  const sg::Diagnostic stopped = sg::Diagnostic::inFile("levelset", "cancelled");
+  if (cancelled()) return stopped;
   std::size_t seedsInWindow = 0;
   for (const auto& s : p.seeds) {
     float v = smooth[geo.index(s.x, s.y, s.z)];
@@ -460,8 +467,9 @@ std::variant<sg::ref_ptr<LabelVolume>, sg::Diagnostic> segmentThresholdLevelSet(
   roiSmooth = VoxelBuffer<float>();
   report.initialFrontMs = msSince(clock);
   if (p.progress) p.progress(0.4);
+  if (cancelled()) return stopped;
   NarrowBandEvolution evolution(std::move(speed), roi.dims, h, p);
-  evolution.run(region, report);
+  if (!evolution.run(region, report)) return stopped;
 
   report.evolutionMs = msSince(clock);
   if (p.progress) p.progress(0.9);

@@ -51,6 +51,9 @@ struct LevelSetParameters {
   int threads = 2;
   // Called with the fraction done (0..1) after each phase and iteration; may be empty.
   std::function<void(double)> progress;
+  // Asked between phases and after every iteration; true stops the segmentation with an error
+  // (a viewer's Cancel). May be empty.
+  std::function<bool()> cancelled;
 };
 
 // What the segmentation did, for a stage's counts and log.

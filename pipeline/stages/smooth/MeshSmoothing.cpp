@@ -61,7 +61,8 @@ std::optional<sg::Diagnostic> MeshSmoothing::validate(const SmoothingOptions& o)
 }
 
 std::variant<SmoothingReport, sg::Diagnostic> MeshSmoothing::run(
-    TriMesh& mesh, const std::function<void(double)>& progress) const {
+    TriMesh& mesh, const std::function<void(double)>& progress,
+    const std::function<bool()>& cancelled) const {
   if (auto error = validate(options_)) return *error;
   if (hasDeleted(mesh)) mesh.garbage_collection();
   if (mesh.n_faces() == 0) return sg::Diagnostic::inFile(kWhere, "the mesh has no triangles");
@@ -99,6 +100,7 @@ std::variant<SmoothingReport, sg::Diagnostic> MeshSmoothing::run(
     }
     report.rounds = round + 1;
     if (progress) progress(double(round + 1) / double(options_.rounds));
+    if (cancelled && cancelled()) return sg::Diagnostic::inFile(kWhere, "cancelled");
   }
 
   // update_normals() needs face normals; without them vertex normals are summed by hand.

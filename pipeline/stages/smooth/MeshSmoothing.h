@@ -62,9 +62,11 @@ class MeshSmoothing {
   // a non-finite value), naming the option; nullopt when they are fine.
   static std::optional<sg::Diagnostic> validate(const SmoothingOptions& options);
 
-  // `progress` (may be empty) gets the fraction done after every round.
+  // `progress` (may be empty) gets the fraction done after every round; `cancelled` (may be
+  // empty) is asked after every round and true stops with an error, the mesh half smoothed.
   std::variant<SmoothingReport, sg::Diagnostic> run(
-      TriMesh& mesh, const std::function<void(double)>& progress = {}) const;
+      TriMesh& mesh, const std::function<void(double)>& progress = {},
+      const std::function<bool()>& cancelled = {}) const;
 
  private:
   SmoothingOptions options_;

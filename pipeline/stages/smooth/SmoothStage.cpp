@@ -114,10 +114,10 @@ class SmoothStage : public Stage {
       // The runner keeps every stage's output, so the input is copied, not changed.
       auto output = SurfaceMesh::create();
       output->mesh = input->mesh;
-      auto smoothed =
-          MeshSmoothing(std::get<SmoothingOptions>(parsed)).run(output->mesh, [&](double f) {
-            progress.progress(f);
-          });
+      auto smoothed = MeshSmoothing(std::get<SmoothingOptions>(parsed))
+                          .run(
+                              output->mesh, [&](double f) { progress.progress(f); },
+                              [&] { return progress.cancelled(); });
       if (auto* error = std::get_if<sg::Diagnostic>(&smoothed)) {
         result.error = *error;
         return result;

@@ -154,8 +154,15 @@ bool flattenCollapsedFace(const LowPolyTriangles& lpm, std::uint32_t t,
   return true;
 }
 
-void raysMethod(const LowPolyTriangles& lpm, TriangleGrid& grid, const FinePoints& fine,
-                double offset, bool unfold, std::vector<glm::dvec2>& cornerUv, UvReport& report) {
+// Whether `cancelled` says stop, asked at every 4096th item of a loop.
+bool stopAt(std::size_t item, const std::function<bool()>& cancelled) {
+  return item % 4096 == 0 && cancelled && cancelled();
+}
+
+// False when cancelled.
+bool raysMethod(const LowPolyTriangles& lpm, TriangleGrid& grid, const FinePoints& fine,
+                double offset, bool unfold, const std::function<bool()>& cancelled,
+                std::vector<glm::dvec2>& cornerUv, UvReport& report) {
   // Each vertex's own texel: tile-space point on the coarse triangle its ray hits.
   std::vector<std::int32_t> vertexTriangle;
   std::vector<glm::dvec2> vertexTile;
@@ -165,6 +172,7 @@ void raysMethod(const LowPolyTriangles& lpm, TriangleGrid& grid, const FinePoint
     vertexTriangle.assign(fine.points.size(), -1);
     vertexTile.assign(fine.points.size(), glm::dvec2(0.0));
     for (std::size_t v = 0; v < fine.points.size(); ++v) {
+      if (stopAt(v, cancelled)) return false;
       Choice choice = chooseTriangle(lpm, grid, fine.points[v], offset);
       if (choice.triangle < 0) continue;
       RayHit hit = lpm.cast(std::uint32_t(choice.triangle), fine.points[v], choice.offset);
@@ -175,6 +183,7 @@ void raysMethod(const LowPolyTriangles& lpm, TriangleGrid& grid, const FinePoint
   }
   report.faceTriangle.assign(fine.faces.size(), -1);
   for (std::size_t f = 0; f < fine.faces.size(); ++f) {
+    if (stopAt(f, cancelled)) return false;
     const glm::uvec3& c = fine.faces[f];
     glm::dvec3 centroid = (fine.points[c.x] + fine.points[c.y] + fine.points[c.z]) / 3.0;
     Choice choice = chooseTriangle(lpm, grid, centroid, offset);
@@ -207,13 +216,17 @@ void raysMethod(const LowPolyTriangles& lpm, TriangleGrid& grid, const FinePoint
       ++report.flattenedFaces;
     }
   }
+  return true;
 }
 
-void paperMethod(const LowPolyTriangles& lpm, const FinePoints& fine, double offset,
-                 std::vector<glm::dvec2>& cornerUv, UvReport& report) {
+// False when cancelled.
+bool paperMethod(const LowPolyTriangles& lpm, const FinePoints& fine, double offset,
+                 const std::function<bool()>& cancelled, std::vector<glm::dvec2>& cornerUv,
+                 UvReport& report) {
   std::vector<glm::dvec2> vertexUv(fine.points.size(), glm::dvec2(std::nan("")));
   std::vector<std::int32_t> vertexTriangle(fine.points.size(), -1);
   for (std::size_t v = 0; v < fine.points.size(); ++v) {
+    if (stopAt(v, cancelled)) return false;
     const glm::dvec3& p = fine.points[v];
     // The paper: the Euclidean distance to every coarse vertex, the closest one's triangles.
     std::size_t closest = 0;
@@ -262,6 +275,7 @@ void paperMethod(const LowPolyTriangles& lpm, const FinePoints& fine, double off
       if (a < b && vertexTriangle[a] != vertexTriangle[b]) ++report.lpmEdgeCrossings;
     }
   }
+  return true;
 }
 
 }  // namespace
@@ -305,7 +319,10 @@ std::variant<UvReport, sg::Diagnostic> computeTextureCoordinates(TriMesh& hpm, c
 
   std::vector<glm::dvec2> cornerUv(3 * fine.faces.size());
   if (options.method == UvMethod::Rays) {
-    raysMethod(coarse, grid, fine, report.offsetMm, options.unfoldCorners, cornerUv, report);
+    if (!raysMethod(coarse, grid, fine, report.offsetMm, options.unfoldCorners, options.cancelled,
+                    cornerUv, report)) {
+      return sg::Diagnostic::inFile(kWhere, "cancelled");
+    }
     for (auto e : hpm.edges()) {
       if (hpm.is_boundary(e)) continue;
       auto f0 = hpm.face_handle(hpm.halfedge_handle(e, 0));
@@ -314,7 +331,9 @@ std::variant<UvReport, sg::Diagnostic> computeTextureCoordinates(TriMesh& hpm, c
           report.faceTriangle[std::size_t(f0.idx())] != report.faceTriangle[std::size_t(f1.idx())];
     }
   } else {
-    paperMethod(coarse, fine, report.offsetMm, cornerUv, report);
+    if (!paperMethod(coarse, fine, report.offsetMm, options.cancelled, cornerUv, report)) {
+      return sg::Diagnostic::inFile(kWhere, "cancelled");
+    }
   }
 
   hpm.request_halfedge_texcoords2D();

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <variant>
 #include <vector>
 
@@ -29,6 +30,9 @@ struct UvOptions {
   // onto the face's coarse triangle's plane (the literal construction; across a coarse edge the
   // sides then differ by about the fine mesh's height over the coarse one times the fold angle).
   bool unfoldCorners = true;
+  // Asked every few thousand vertices or faces; true stops with an error, `hpm` as it was. May
+  // be empty.
+  std::function<bool()> cancelled;
 };
 
 struct UvReport {

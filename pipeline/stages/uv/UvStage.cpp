@@ -70,6 +70,7 @@ class UvStage : public Stage {
         return result;
       }
       options.unfoldCorners = corners == "unfold";
+      options.cancelled = [&progress] { return progress.cancelled(); };
       progress.progress(0.0);
       auto out = SurfaceMesh::create();
       out->mesh = hpm->mesh;

@@ -1,17 +1,15 @@
 #include "PipelineCommands.h"
 
-#include <charconv>
 #include <cstdio>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <system_error>
 
-#include "CaseFile.h"
-#include "MaskComparison.h"
-#include "OutputFiles.h"
 #include "Phantom.h"
-#include "SegmentationSource.h"
 #include "TerminalProgress.h"
+#include "liver/MaskComparison.h"
+#include "liver/OutputFiles.h"
+#include "liver/ReferenceMask.h"
 #include "pipeline/io/MetaImage.h"
 #include "pipeline/stage/Parameters.h"
 #include "pipeline/stage/Runner.h"
@@ -20,14 +18,6 @@ namespace hes::pipeline {
 namespace {
 
 namespace fs = std::filesystem;
-
-// The shortest text that reads back as the same double, so the report shows 593.2, not
-// 593.20000000000005.
-std::string shortest(double value) {
-  char text[32];
-  auto [end, ec] = std::to_chars(text, text + sizeof text, value);
-  return ec == std::errc() ? std::string(text, end) : std::to_string(value);
-}
 
 int fail(const std::string& message) {
   std::fprintf(stderr, "hes-pipeline: %s\n", message.c_str());
@@ -62,31 +52,6 @@ void printWarnings(const RunOutcome& outcome, bool quiet) {
   }
 }
 
-class SilentObserver : public RunObserver {
- public:
-  void stageStarted(std::size_t, std::size_t, const std::string&) override {}
-  void stageFinished(std::size_t, const std::string&, double, bool) override {}
-};
-
-// A reference mask: a MetaImage, or a DICOM series of a mask (IRCADb's 0/255 slices) read
-// through the dicom stage, every non-zero voxel inside.
-std::variant<sg::ref_ptr<LabelVolume>, sg::Diagnostic> readTruthMask(const fs::path& path,
-                                                                     sg::Registry& registry) {
-  std::error_code ec;
-  if (!fs::is_directory(path, ec)) return readLabelVolume(path);
-  LoadedChain chain;
-  if (auto error = load(registry, "dicom", {{"folder", path.string()}}, chain)) return *error;
-  SilentObserver silent;
-  RunOutcome outcome = runChain(chain.stages, chain.parameters, {}, silent);
-  if (!outcome.ok()) return *outcome.error;
-  const auto* image = dynamic_cast<const ImageVolume*>(outcome.outputs.back().get());
-  if (!image) return sg::Diagnostic::inFile(path.string(), "no mask volume read");
-  auto mask = LabelVolume::create(image->geometry, std::uint8_t(0));
-  for (std::size_t n = 0; n < image->voxels.size(); ++n)
-    mask->voxels[n] = image->voxels[n] != 0.0f;
-  return mask;
-}
-
 // The report, with the comparison against the truth when there is one.
 std::string segmentReport(const RunOutcome& outcome, const std::string& inputHash,
                           const LabelVolume* mask, const std::optional<MaskComparison>& compared) {
@@ -97,23 +62,6 @@ std::string segmentReport(const RunOutcome& outcome, const std::string& inputHas
     report["truth_volume_ml"] = compared->truthVolumeMl;
   }
   return report.dump(2) + "\n";
-}
-
-// Fills what --case supplies and the command line left out.
-std::optional<std::string> applyCase(SegmentArguments& a) {
-  auto read = readCaseFile(a.caseDir);
-  if (auto* error = std::get_if<sg::Diagnostic>(&read)) return error->format();
-  const auto& c = std::get<CaseFile>(read);
-  a.dicom = c.series.string();
-  if (a.seeds.empty() && a.seedsMm.empty()) {
-    for (const auto& s : c.seeds)
-      a.seeds.push_back(formatIVec3List({s}));
-  }
-  if (!a.haveLower) a.lower = c.lower;
-  if (!a.haveUpper) a.upper = c.upper;
-  a.haveLower = a.haveUpper = true;
-  if (a.truth.empty() && !c.groundTruth.empty()) a.truth = c.groundTruth.string();
-  return std::nullopt;
 }
 
 }  // namespace
@@ -202,53 +150,6 @@ int runPreset(const RunArguments& a) {
   return 0;
 }
 
-std::variant<sg::ref_ptr<LabelVolume>, sg::Diagnostic> readReferenceMask(
-    const std::filesystem::path& path, sg::Registry& registry) {
-  return readTruthMask(path, registry);
-}
-
-std::variant<SegmentationSource, std::string> resolveSegmentation(SegmentArguments a,
-                                                                  const char* command) {
-  if (!a.caseDir.empty()) {
-    if (auto bad = applyCase(a)) return *bad;
-  }
-  if (!a.haveLower || !a.haveUpper) {
-    return std::string(command) +
-           " needs --lower and --upper (or --case DIR, whose case.json has them)";
-  }
-  const bool inMm = !a.seedsMm.empty();
-  const auto& seedTexts = inMm ? a.seedsMm : a.seeds;
-  if (seedTexts.size() != 3) {
-    return std::string(command) +
-           " needs three seeds (--seed i,j,k or --seed-mm x,y,z, three times); got " +
-           std::to_string(seedTexts.size());
-  }
-  std::string seeds;
-  for (const auto& text : seedTexts) {
-    const bool good = inMm ? parseDVec3List(text).has_value() && parseDVec3List(text)->size() == 1
-                           : parseIVec3List(text).has_value() && parseIVec3List(text)->size() == 1;
-    if (!good) return "bad seed '" + text + "': three numbers separated by commas";
-    seeds += (seeds.empty() ? "" : ";") + text;
-  }
-  if (!(a.lower < a.upper)) {
-    return "--lower (" + std::to_string(a.lower) + ") must be below --upper (" +
-           std::to_string(a.upper) + ")";
-  }
-  std::error_code ec;
-  if (!a.dicom.empty() && !fs::is_directory(a.dicom, ec)) return a.dicom + ": no such folder";
-  SegmentationSource out;
-  const bool fromDicom = !a.dicom.empty();
-  out.source = fromDicom ? a.dicom : a.volume;
-  out.sourceStage = fromDicom ? "dicom" : "volume";
-  out.sourceValues = {{"folder", a.dicom}, {"series", a.series}};
-  if (!fromDicom) out.sourceValues = {{"file", a.volume}};
-  out.levelsetValues = {{inMm ? "seeds_mm" : "seeds", seeds}};
-  out.levelsetValues["lower"] = shortest(a.lower);
-  out.levelsetValues["upper"] = shortest(a.upper);
-  out.truth = a.truth;
-  return out;
-}
-
 int segment(SegmentArguments a) {
   auto resolved = resolveSegmentation(a, "segment");
   if (auto* bad = std::get_if<std::string>(&resolved)) return fail(*bad);
@@ -263,7 +164,7 @@ int segment(SegmentArguments a) {
   // The truth is read first: a bad path should not cost a whole segmentation.
   sg::ref_ptr<LabelVolume> truth;
   if (!a.truth.empty()) {
-    auto read = readTruthMask(a.truth, registry);
+    auto read = readReferenceMask(a.truth, registry);
     if (auto* error = std::get_if<sg::Diagnostic>(&read)) return fail(error->format());
     truth = std::get<sg::ref_ptr<LabelVolume>>(read);
   }

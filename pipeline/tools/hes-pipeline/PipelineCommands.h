@@ -4,6 +4,8 @@
 #include <string>
 #include <vector>
 
+#include "liver/SegmentationSource.h"
+
 namespace hes::pipeline {
 
 struct RunArguments {
@@ -12,12 +14,9 @@ struct RunArguments {
   bool quiet = false;
 };
 
-struct SegmentArguments {
-  std::string dicom, volume, caseDir, series;
-  std::vector<std::string> seeds, seedsMm;
-  double lower = 0, upper = 0;
-  bool haveLower = false, haveUpper = false;  // --case supplies what is not given
-  std::string out, mesh, report, keep, truth;
+// The series, seeds, window and truth (SegmentationRequest), and what segment writes.
+struct SegmentArguments : SegmentationRequest {
+  std::string out, mesh, report, keep;
   bool quiet = false;
 };
 
@@ -30,8 +29,9 @@ struct LiverArguments {
   SegmentArguments input;  // where the series, seeds and window come from (out/mesh unused)
   std::string out;         // the output folder
   std::string preset = "paper";
-  bool keep = false;     // also every step's output, in OUTDIR/steps/
-  bool noTruth = false;  // skip the comparison with the case's reference mask
+  bool havePreset = false;  // --preset given: it wins over the case's
+  bool keep = false;        // also every step's output, in OUTDIR/steps/
+  bool noTruth = false;     // skip the comparison with the case's reference mask
 };
 
 // Each returns the process exit code; messages go to stderr, listings and results to stdout.

@@ -77,11 +77,15 @@ int main(int argc, char** argv) {
   auto* liver = app.add_subcommand(
       "liver", "the paper's whole pipeline: segment, mesh, smooth, decimate, texture, scene");
   const InputOptions liverInput = addInputOptions(liver, lv.input);
-  liver->add_option("--out", lv.out, "output folder: liver.osgt, liver.ply, textures, report.json")
+  liver
+      ->add_option("--out", lv.out,
+                   "output folder: liver.osgt, liver.ply, textures, liver_mask.mha (the level "
+                   "set's mask), case.json (series, seeds, window and preset: --case OUT "
+                   "repeats the run), report.json")
       ->required();
-  liver->add_option("--preset", lv.preset,
-                    "parameters of the steps: a preset name or a JSON file (default: paper, "
-                    "the paper's Table 1)");
+  auto* preset = liver->add_option("--preset", lv.preset,
+                                   "parameters of the steps: a preset name or a JSON file "
+                                   "(default: the case's, else paper, the paper's Table 1)");
   liver->add_flag("--keep", lv.keep, "also write every step's output into OUT/steps/");
   liver->add_option("--truth", lv.input.truth,
                     "reference mask (.mha or a DICOM folder): report the model's distance to "
@@ -95,6 +99,7 @@ int main(int argc, char** argv) {
   if (app.got_subcommand("liver")) {
     lv.input.haveLower = liverInput.lower->count() > 0;
     lv.input.haveUpper = liverInput.upper->count() > 0;
+    lv.havePreset = preset->count() > 0;
     if (!haveInput(lv.input, "liver")) return 2;
     return hes::pipeline::liver(lv);
   }

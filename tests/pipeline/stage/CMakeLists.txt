@@ -1,13 +1,12 @@
 find_package(nlohmann_json REQUIRED)
-# MaskComparisonTest calls the command's own comparison and case.json code directly.
-set(hes_pipeline_tool_dir ${PROJECT_SOURCE_DIR}/pipeline/tools/hes-pipeline)
+# MaskComparisonTest calls the command's own comparison and case.json code directly: they live
+# in hes_liver (pipeline/liver) now; its folder on the include path keeps the test's includes.
 hes_add_test(pipeline_stage_tests
   SOURCES StageRunnerTest.cpp StageGraphTest.cpp HesPipelineCommandTest.cpp
-          HesPipelineOptionsTest.cpp HesPipelineLiverTest.cpp
-          MaskComparisonTest.cpp ${hes_pipeline_tool_dir}/MaskComparison.cpp
-          ${hes_pipeline_tool_dir}/CaseFile.cpp
-  LIBRARIES pipeline nlohmann_json::nlohmann_json)
-target_include_directories(pipeline_stage_tests PRIVATE ${hes_pipeline_tool_dir})
+          HesPipelineOptionsTest.cpp HesPipelineLiverTest.cpp MaskComparisonTest.cpp
+  LIBRARIES hes_liver pipeline nlohmann_json::nlohmann_json)
+target_include_directories(pipeline_stage_tests PRIVATE
+                           ${PROJECT_SOURCE_DIR}/pipeline/liver/include/liver)
 # The tests load the stage plugins from the build tree and run the command.
 add_dependencies(pipeline_stage_tests hes-pipeline hesplugin_dicom_stage hesplugin_volume_stage
                  hesplugin_levelset_stage hesplugin_surface_stage hesplugin_scene_stage hesplugin_stl

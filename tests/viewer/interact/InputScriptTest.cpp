@@ -40,9 +40,10 @@ TEST(InputScript, ParsesEveryStep) {
       "2 scroll 0 -1\n"
       "2.5 char ?\n"
       "3 screenshot out/a.png\n"
+      "3.5 await\n"
       "4 quit\n");
   const auto& s = script.steps();
-  ASSERT_EQ(s.size(), 11u);
+  ASSERT_EQ(s.size(), 12u);
   EXPECT_EQ(s[0].event.type, InputEvent::Type::KeyPress);
   EXPECT_EQ(s[0].event.key, key::A + ('w' - 'a'));
   EXPECT_EQ(s[1].event.type, InputEvent::Type::KeyRelease);
@@ -63,8 +64,10 @@ TEST(InputScript, ParsesEveryStep) {
   EXPECT_EQ(s[8].character, unsigned('?'));
   EXPECT_EQ(s[9].kind, ScriptStep::Kind::Screenshot);
   EXPECT_EQ(s[9].path, "out/a.png");
-  EXPECT_EQ(s[10].kind, ScriptStep::Kind::Quit);
-  EXPECT_DOUBLE_EQ(s[10].time, 4.0);
+  EXPECT_EQ(s[10].kind, ScriptStep::Kind::Await);
+  EXPECT_DOUBLE_EQ(s[10].time, 3.5);
+  EXPECT_EQ(s[11].kind, ScriptStep::Kind::Quit);
+  EXPECT_DOUBLE_EQ(s[11].time, 4.0);
 }
 
 TEST(InputScript, TakesDueStepsOnceAndInOrder) {

@@ -87,10 +87,13 @@ class LineParser {
     } else if (verb == "quit") {
       step.kind = ScriptStep::Kind::Quit;
       out.push_back(step);
+    } else if (verb == "await") {
+      step.kind = ScriptStep::Kind::Await;
+      out.push_back(step);
     } else {
       return error(words, "unknown step '" + std::string(verb) +
                               "' (key, keydown, keyup, char, press, release, move, scroll, "
-                              "screenshot, quit)");
+                              "screenshot, await, quit)");
     }
     if (!words.atEnd()) return error(words, "unexpected '" + std::string(words.token()) + "'");
     return std::nullopt;

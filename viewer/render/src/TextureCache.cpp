@@ -53,6 +53,10 @@ GLuint TextureCache::texture(const sg::Texture& texture, std::uint64_t frame) {
   if (inserted) {
     entry.image = sg::ref_ptr<const sg::Image>(&image);
     entry.id = upload(image);
+    entry.revision = image.revision();
+  } else if (entry.revision != image.revision()) {
+    entry.id = upload(image, entry.id);
+    entry.revision = image.revision();
   }
   entry.lastFrame = frame;
   return entry.id;
@@ -89,11 +93,12 @@ void TextureCache::sweep(std::uint64_t frame, std::uint64_t maxIdleFrames) {
   }
 }
 
-GLuint TextureCache::upload(const sg::Image& image) {
+GLuint TextureCache::upload(const sg::Image& image, GLuint id) {
   const std::size_t expected = image.rowBytes() * std::size_t(image.height > 0 ? image.height : 0);
   if (image.empty() || image.width <= 0 || image.height <= 0 || image.channels < 1 ||
       image.channels > 4 || image.data.size() < expected) {
     warnings_.push_back("texture image '" + image.fileName + "' has no usable pixels");
+    if (id != 0) glDeleteTextures(1, &id);
     return 0;
   }
   ++uploads_;
@@ -111,8 +116,7 @@ GLuint TextureCache::upload(const sg::Image& image) {
     type = GL_FLOAT;
     internal = kFloat[c];
   }
-  GLuint id = 0;
-  glGenTextures(1, &id);
+  if (id == 0) glGenTextures(1, &id);
   glBindTexture(GL_TEXTURE_2D, id);
   glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
   const std::size_t row = image.rowBytes();

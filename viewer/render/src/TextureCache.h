@@ -17,12 +17,14 @@ struct GlTexture {
   sg::ref_ptr<const sg::Image> image;  // held so that its address cannot be reused
   GLuint id = 0;
   std::uint64_t lastFrame = 0;
+  std::uint64_t revision = 0;  // the image's revision at the last upload
 };
 
 // GL textures per image and GL sampler objects per wrap/filter combination, so that two textures
 // sharing an image with different sampling share the pixels. Rows are flipped on upload: an
 // sg::Image starts at the top, and t = 0 is the bottom of the picture, as in OpenSceneGraph.
-// Entries go as in GeometryCache.
+// Entries go as in GeometryCache. An image whose revision() moved on since its upload is uploaded
+// again into the same GL name (a slice view repaints its images in place).
 class TextureCache {
  public:
   TextureCache() = default;
@@ -40,7 +42,8 @@ class TextureCache {
   std::vector<std::string> takeWarnings() { return std::exchange(warnings_, {}); }
 
  private:
-  GLuint upload(const sg::Image& image);
+  // Into `id` when non-zero, else into a new name; 0 when the image has no usable pixels.
+  GLuint upload(const sg::Image& image, GLuint id = 0);
 
   std::unordered_map<const sg::Image*, GlTexture> textures_;
   std::unordered_map<std::uint32_t, GLuint> samplers_;

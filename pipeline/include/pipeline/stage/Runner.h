@@ -60,12 +60,17 @@ struct RunOutcome {
   std::vector<StageRecord> stages;
   std::vector<sg::Diagnostic> warnings;
   std::optional<sg::Diagnostic> error;  // names the stage that failed
+  bool cancelled = false;  // the observer's cancelled() stopped the run (error says so)
   double totalMs = 0;
   bool ok() const { return !error; }
 };
 
+// The error of a run that the observer cancelled: "the run was cancelled" and where.
+sg::Diagnostic cancelledError(const std::string& where);
+
 // Checks the chain, then runs the stages in order, each on the previous output (the first on
-// `initial`, which may be null). Stops at the first error.
+// `initial`, which may be null). Stops at the first error, or when the observer's cancelled()
+// is true before a stage or after one failed (the outcome then says cancelled).
 RunOutcome runChain(const std::vector<sg::ref_ptr<Stage>>& stages,
                     const std::vector<ParameterValues>& parameters, sg::ref_ptr<sg::Object> initial,
                     RunObserver& observer);

@@ -38,11 +38,15 @@ using ParameterValues = std::map<std::string, std::string>;
 
 using StageInputs = std::vector<sg::ref_ptr<sg::Object>>;
 
-// Receives the fraction (0..1) of the running stage that is done.
+// Receives the fraction (0..1) of the running stage that is done, and may ask the run to stop.
 class ProgressSink {
  public:
   virtual ~ProgressSink() = default;
   virtual void progress(double fraction) = 0;
+  // True once whoever watches the run wants it stopped (a viewer's Cancel). The runner asks
+  // between stages; a long stage asks in its loops and returns an error. May be called from the
+  // thread that runs the stages, so an override reads an atomic.
+  virtual bool cancelled() const { return false; }
 };
 
 struct StageResult {

@@ -16,6 +16,7 @@ struct GraphStep {
   ParameterValues parameters;
   std::vector<std::size_t> inputs;  // indices of earlier steps, one per stage input, in order
   std::string role;                 // tells two steps of one stage apart in the report ("hpm")
+  bool keepOutput = false;          // stays in the outcome after its last reader (a saved mask)
 };
 
 // Before anything runs: every input names an earlier step whose output type is what the stage
@@ -23,8 +24,9 @@ struct GraphStep {
 std::optional<sg::Diagnostic> checkGraph(const std::vector<GraphStep>& steps);
 
 // Checks, then runs the steps in order. An output no later step needs is let go as soon as the
-// last one has read it (a CT volume is hundreds of megabytes), unless `keepOutputs`. The
-// outcome's outputs hold one entry per step that ran (null when let go).
+// last one has read it (a CT volume is hundreds of megabytes), unless `keepOutputs` or the
+// step's keepOutput. The outcome's outputs hold one entry per step that ran (null when let go).
+// The observer's cancelled() stops the run as in runChain.
 RunOutcome runGraph(const std::vector<GraphStep>& steps, RunObserver& observer,
                     bool keepOutputs = false);
 

@@ -31,12 +31,19 @@ class Image : public Inherit<Object, Image> {
   std::size_t rowBytes() const;
   bool empty() const { return data.empty(); }
   void allocate(int w, int h, int c, PixelType type);
+  // Whoever changes the pixels in place calls dirty(): the renderer re-uploads a texture whose
+  // image's revision moved on since its last upload (as Geometry's).
+  void dirty() { ++revision_; }
+  std::uint64_t revision() const { return revision_; }
   template <class T>
   T* pixel(int x, int y) {
     return reinterpret_cast<T*>(data.data() + std::size_t(y) * rowBytes() +
                                 std::size_t(x) * std::size_t(channels) *
                                     bytesPerChannel(pixelType));
   }
+
+ private:
+  std::uint64_t revision_ = 0;
 };
 
 }  // namespace sg

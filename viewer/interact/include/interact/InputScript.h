@@ -20,10 +20,12 @@ namespace hes::interact {
 //   TIME move X Y
 //   TIME scroll DX DY
 //   TIME screenshot FILE     writes the frame drawn at that time
+//   TIME await               stops the script's clock until the pipeline run started from the
+//                            window (Enter in the seed view) has ended, however long it takes
 //   TIME quit
 // Times never decrease.
 struct ScriptStep {
-  enum class Kind { Event, Character, Screenshot, Quit };
+  enum class Kind { Event, Character, Screenshot, Await, Quit };
   Kind kind = Kind::Event;
   double time = 0.0;
   InputEvent event;        // Kind::Event (its time is `time`)

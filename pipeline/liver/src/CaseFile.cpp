@@ -1,10 +1,12 @@
-#include "CaseFile.h"
+#include "liver/CaseFile.h"
 
 #include <cmath>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <system_error>
+
+#include "pipeline/stage/Runner.h"
 
 namespace hes::pipeline {
 
@@ -64,7 +66,36 @@ std::variant<CaseFile, sg::Diagnostic> readCaseFile(const std::filesystem::path&
     const std::string first = text.substr(0, text.find_first_of(" \t"));
     if (!first.empty()) result.groundTruth = caseDir / first;
   }
+  if (root.contains("preset")) {
+    if (!root["preset"].is_string()) {
+      return sg::Diagnostic::inFile(where, "\"preset\" must be a preset name or file");
+    }
+    result.preset = root["preset"].get<std::string>();
+  }
   return result;
+}
+
+std::optional<sg::Diagnostic> writeCaseFile(const CaseFile& file,
+                                            const std::filesystem::path& caseDir) {
+  using Json = nlohmann::json;
+  Json root;
+  root["series"] = file.series.generic_string();
+  Json seeds = Json::array();
+  for (const auto& s : file.seeds)
+    seeds.push_back({s.x, s.y, s.z});
+  root["seeds_ijk"] = seeds;
+  root["seeds_note"] =
+      "voxel indices [column i, row j, slice k], k counted along the slice normal from the "
+      "first slice in patient order";
+  root["lower"] = file.lower;
+  root["upper"] = file.upper;
+  if (file.dims.x > 0) {
+    root["dims"] = {file.dims.x, file.dims.y, file.dims.z};
+    root["spacing_mm"] = {file.spacingMm.x, file.spacingMm.y, file.spacingMm.z};
+  }
+  if (!file.groundTruth.empty()) root["ground_truth"] = file.groundTruth.generic_string();
+  if (!file.preset.empty()) root["preset"] = file.preset;
+  return hes::pipeline::writeTextFile(caseDir / "case.json", root.dump(2) + "\n");
 }
 
 }  // namespace hes::pipeline

@@ -1,4 +1,4 @@
-#include "OutputFiles.h"
+#include "liver/OutputFiles.h"
 
 #include <cstdio>
 #include <system_error>

@@ -1,4 +1,4 @@
-#include "LiverPreset.h"
+#include "liver/LiverPreset.h"
 
 #include <cstdlib>
 #include <fstream>

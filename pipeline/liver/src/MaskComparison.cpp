@@ -1,4 +1,4 @@
-#include "MaskComparison.h"
+#include "liver/MaskComparison.h"
 
 #include <cstddef>
 #include <string>
