@@ -252,6 +252,8 @@ TEST_F(ClinicFlowWindow, KeysSetTheWindowAndEscCancelsTheRun) {
   ASSERT_NE(cancelled, std::string::npos) << ran.out;
   ASSERT_NE(done, std::string::npos) << ran.out;
   EXPECT_LT(cancelled, done);
+  // The model comes with the simulated device when none is named.
+  EXPECT_NE(ran.out.find("haptics: sim"), std::string::npos) << ran.out;
   const nlohmann::json choice = readJson(out / "case.json");
   ASSERT_TRUE(choice.is_object());
   const double lower = choice["lower"], upper = choice["upper"];

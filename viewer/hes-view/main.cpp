@@ -116,8 +116,8 @@ int main(int argc, char** argv) {
   std::string haptic;
   bool listDevices = false;
   app.add_option("--haptic", haptic,
-                 "a haptic device: sim (the mouse is the tip, the wheel pushes it in), or "
-                 "hid[:VID:PID[:SERIAL]]")
+                 "a haptic device: sim (the mouse is the tip, the wheel pushes it in), "
+                 "hid[:VID:PID[:SERIAL]], or none (the clinic flow's default is sim)")
       ->type_name("URI");
   app.add_flag("--list-devices", listDevices, "list the haptic devices present and exit");
   std::optional<double> stiffness, shear;
@@ -249,7 +249,8 @@ int main(int argc, char** argv) {
   window.normalMap = request.normalMap;
   window.stereo = request.stereo;
   window.screenshotPrefix = screenshotPrefix;
-  window.haptic = haptic;
+  // The clinic flow ends with a model to poke: the simulated device unless one is named.
+  window.haptic = haptic == "none" ? std::string() : (flow && haptic.empty() ? "sim" : haptic);
   if (stiffness) window.stiffnessKPa = *stiffness;
   if (shear) window.stiffnessKPa = sg::youngsModulusFromShearKPa(*shear);
   hes::ImageSize windowPixels;
