@@ -213,7 +213,11 @@ int WindowViewer::run(GlfwWindow& target) {
   manipulator_.setViewport(std::max(1, windowWidth), std::max(1, windowHeight));
   manipulator_.fovyDegrees = camera_.fovyDegrees;
   manipulator_.home(bound_, manipulator_.aspect());
-  if (clinic_) clinic_->view().resize(std::max(1, windowWidth), std::max(1, windowHeight));
+  if (clinic_) {
+    int width = 0, height = 0;
+    window().framebufferSize(width, height);
+    clinic_->view().resize(std::max(1, width), std::max(1, height));
+  }
   const double start = window().time();
   if (request_.kiosk)
     kiosk_ = std::make_unique<interact::KioskController>(*request_.kiosk, manipulator_, start);
@@ -274,7 +278,11 @@ void WindowViewer::handle(const interact::InputEvent& event, double now) {
     int w = 0, h = 0;
     window().windowSize(w, h);
     manipulator_.setViewport(std::max(1, w), std::max(1, h));
-    if (clinic_) clinic_->view().resize(std::max(1, w), std::max(1, h));
+    if (clinic_) {
+      int width = 0, height = 0;
+      window().framebufferSize(width, height);
+      clinic_->view().resize(std::max(1, width), std::max(1, height));
+    }
     return;
   }
   if (showingSlices_) {
@@ -466,7 +474,17 @@ void WindowViewer::handleClinic(const interact::InputEvent& event, double now) {
     }
   }
   if (job.running() && event.isKey()) return;  // the choice is fixed while it runs
-  if (clinic_->view().handle(event) == seeds::SeedAction::Run) {
+  // The view lays its panes out in framebuffer pixels (what it draws into); the cursor comes in
+  // window coordinates, which differ on a scaled (HiDPI) display.
+  interact::InputEvent scaled = event;
+  int w = 0, h = 0, fw = 0, fh = 0;
+  window().windowSize(w, h);
+  window().framebufferSize(fw, fh);
+  if (w > 0 && h > 0) {
+    scaled.x *= double(fw) / w;
+    scaled.y *= double(fh) / h;
+  }
+  if (clinic_->view().handle(scaled) == seeds::SeedAction::Run) {
     std::string why;
     if (clinic_->start(why)) {
       out_ << "clinic_run: started\n";

@@ -24,7 +24,6 @@ constexpr glm::vec4 kSeparator(0.35f, 0.35f, 0.4f, 1.0f);
 constexpr glm::vec4 kCrosshair(0.25f, 0.6f, 1.0f, 0.75f);
 constexpr glm::vec4 kLabel(0.9f, 0.9f, 0.6f, 1.0f);
 constexpr glm::vec4 kLetter(0.6f, 0.85f, 1.0f, 1.0f);
-constexpr glm::vec4 kMessage(1.0f, 0.8f, 0.3f, 1.0f);
 constexpr double kSeedRadius = 6.5;
 
 std::string number(double value) {
