@@ -27,7 +27,7 @@ std::string_view withoutGlPrefix(std::string_view name) {
   return name.substr(0, 3) == "GL_" ? name.substr(3) : name;
 }
 
-constexpr std::array<std::pair<std::string_view, OsgtClass>, 27> kClasses{{
+constexpr std::array<std::pair<std::string_view, OsgtClass>, 28> kClasses{{
     {"osg::Node", OsgtClass::Node},
     {"osg::Group", OsgtClass::Group},
     {"osg::Geode", OsgtClass::Geode},
@@ -46,6 +46,7 @@ constexpr std::array<std::pair<std::string_view, OsgtClass>, 27> kClasses{{
     {"osg::Texture2D", OsgtClass::Texture2D},
     {"osg::Uniform", OsgtClass::Uniform},
     {"osg::Viewport", OsgtClass::Viewport},
+    {"osg::CullFace", OsgtClass::CullFace},
     {"osg::DefaultUserDataContainer", OsgtClass::UserDataContainer},
     {"osg::StringValueObject", OsgtClass::ValueObject},
     {"osg::DoubleValueObject", OsgtClass::ValueObject},
@@ -91,6 +92,12 @@ constexpr std::array<std::pair<std::string_view, sg::Binding>, 4> kBindings{{
     {"BIND_OVERALL", sg::Binding::Overall},
     {"BIND_PER_PRIMITIVE_SET", sg::Binding::PerPrimitiveSet},
     {"BIND_PER_VERTEX", sg::Binding::PerVertex},
+}};
+
+constexpr std::array<std::pair<std::string_view, sg::FaceCulling>, 3> kCullFaceModes{{
+    {"FRONT", sg::FaceCulling::Front},
+    {"BACK", sg::FaceCulling::Back},
+    {"FRONT_AND_BACK", sg::FaceCulling::FrontAndBack},
 }};
 
 constexpr std::array<std::pair<std::string_view, sg::Wrap>, 6> kWraps{{
@@ -174,6 +181,13 @@ std::optional<sg::Wrap> wrapOf(std::string_view name) {
 }
 const char* wrapName(sg::Wrap wrap) {
   return reverseLookup(kWraps, wrap);
+}
+
+std::optional<sg::FaceCulling> cullFaceModeOf(std::string_view name) {
+  return lookup(kCullFaceModes, withoutGlPrefix(name));
+}
+const char* cullFaceModeName(sg::FaceCulling culling) {
+  return reverseLookup(kCullFaceModes, culling);
 }
 
 std::optional<sg::Filter> filterOf(std::string_view name) {

@@ -7,6 +7,7 @@
 #include "sg/nodes/Geometry.h"
 #include "sg/nodes/PrimitiveSet.h"
 #include "sg/state/Program.h"
+#include "sg/state/StateSet.h"
 #include "sg/state/Texture.h"
 
 // The OpenSceneGraph class names and enum spellings this subset understands, in one place, as
@@ -33,6 +34,7 @@ enum class OsgtClass {
   Texture2D,
   Uniform,
   Viewport,
+  CullFace,
   UserDataContainer,
   ValueObject,
   Array,
@@ -65,6 +67,11 @@ std::optional<sg::Wrap> wrapOf(std::string_view name);
 const char* wrapName(sg::Wrap wrap);
 std::optional<sg::Filter> filterOf(std::string_view name);
 const char* filterName(sg::Filter filter);
+
+// osg::CullFace's Mode: FRONT, BACK (its default, which OpenSceneGraph leaves unwritten) and
+// FRONT_AND_BACK; never Off, which is the GL_CULL_FACE mode's business.
+std::optional<sg::FaceCulling> cullFaceModeOf(std::string_view name);
+const char* cullFaceModeName(sg::FaceCulling culling);
 
 std::optional<sg::ShaderStage> shaderStageOf(std::string_view name);
 const char* shaderStageName(sg::ShaderStage stage);

@@ -72,7 +72,7 @@ using OsgtShared =
                  std::shared_ptr<const sg::Texture>, std::shared_ptr<const OsgtArray>,
                  std::shared_ptr<const OsgtPrimitiveSets>, std::shared_ptr<const sg::Uniform>,
                  std::shared_ptr<const OsgtUserValues>, std::shared_ptr<const glm::ivec4>,
-                 std::monostate>;
+                 std::shared_ptr<const sg::FaceCulling>, std::monostate>;
 
 // The start of an object: `ClassName { UniqueID N`.
 struct OsgtObjectHeader {

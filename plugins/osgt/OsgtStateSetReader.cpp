@@ -30,22 +30,29 @@ sg::ref_ptr<sg::StateSet> OsgtStateSetReader::readStateSetObject() {
     return nullptr;
   }
   stateSet = sg::StateSet::create();
+  Culling culling;
   while (true) {
     OsgtToken token = context_.tokens.next();
     if (token.kind == OsgtToken::Kind::Close) break;
     checkNotEnd(context_, token, header.classToken);
     if (token.kind == OsgtToken::Kind::Open) {
       context_.skipBlockBody(token);
+    } else if (token.isWord("ModeList")) {
+      readModeList(culling);
     } else if (token.isWord("AttributeList")) {
-      readAttributeList(*stateSet);
+      readAttributeList(*stateSet, culling);
     } else if (token.isWord("TextureAttributeList")) {
       readTextureAttributeList(*stateSet);
     } else if (token.isWord("UniformList")) {
       readUniformList(*stateSet);
     } else if (token.kind == OsgtToken::Kind::Word) {
-      context_.skipFieldValue();  // modes, render bins: nothing in sg::StateSet holds them
+      context_.skipFieldValue();  // render bins, texture modes: nothing in sg::StateSet holds them
     }
   }
+  // The mode switches culling; the attribute, which alone does nothing, says which faces.
+  if (culling.enabled)
+    stateSet->faceCulling =
+        *culling.enabled ? culling.faces.value_or(sg::FaceCulling::Back) : sg::FaceCulling::Off;
   context_.define(header, stateSet);
   return stateSet;
 }
@@ -57,7 +64,65 @@ void OsgtStateSetReader::skipAttributeValue() {
   }
 }
 
-void OsgtStateSetReader::readAttributeList(sg::StateSet& stateSet) {
+void OsgtStateSetReader::readModeList(Culling& culling) {
+  const std::uint32_t count = context_.readCount("ModeList", 4);
+  if (!context_.openListAfterCount(count, "for ModeList")) return;
+  while (!atClose(context_)) {
+    const OsgtToken mode = context_.expectWord("a mode of ModeList");
+    const OsgtToken value = context_.expectWord("the value of " + std::string(mode.word));
+    if (mode.word != "GL_CULL_FACE") continue;  // lighting, blending, ...: not held by HES
+    // OFF or ON, with OVERRIDE, PROTECTED or INHERIT joined by '|' (osg::StateAttribute::Values).
+    bool on = false, off = false, inherit = false, unknown = false;
+    std::string_view rest = value.word;
+    while (!rest.empty()) {
+      const std::size_t bar = rest.find('|');
+      const std::string_view flag = rest.substr(0, bar);
+      if (flag == "ON")
+        on = true;
+      else if (flag == "OFF")
+        off = true;
+      else if (flag == "INHERIT")
+        inherit = true;
+      else if (flag != "OVERRIDE" && flag != "PROTECTED")
+        unknown = true;
+      rest = bar == std::string_view::npos ? std::string_view() : rest.substr(bar + 1);
+    }
+    if (unknown || on == off) {
+      if (!inherit)
+        context_.warn(value, "GL_CULL_FACE value " + value.describe() + " not understood; ignored");
+      continue;
+    }
+    if (!inherit) culling.enabled = on;
+  }
+  context_.tokens.next();
+}
+
+std::shared_ptr<const sg::FaceCulling> OsgtStateSetReader::readCullFace(
+    const OsgtObjectHeader& header) {
+  std::shared_ptr<const sg::FaceCulling> reused;
+  if (context_.reuse(header, reused)) return reused;
+  auto faces = std::make_shared<sg::FaceCulling>(sg::FaceCulling::Back);  // OSG's default
+  while (true) {
+    OsgtToken token = context_.tokens.next();
+    if (token.kind == OsgtToken::Kind::Close) break;
+    checkNotEnd(context_, token, header.classToken);
+    if (token.kind == OsgtToken::Kind::Open) {
+      context_.skipBlockBody(token);
+    } else if (token.isWord("Mode")) {
+      const OsgtToken value = context_.expectWord("Mode");
+      if (auto mode = cullFaceModeOf(value.word))
+        *faces = *mode;
+      else
+        context_.warn(value, "unknown CullFace mode " + value.describe() + "; BACK used");
+    } else if (token.kind == OsgtToken::Kind::Word) {
+      context_.skipFieldValue();
+    }
+  }
+  context_.define(header, std::shared_ptr<const sg::FaceCulling>(faces));
+  return faces;
+}
+
+void OsgtStateSetReader::readAttributeList(sg::StateSet& stateSet, Culling& culling) {
   const std::uint32_t count = context_.readCount("AttributeList");
   if (!context_.openListAfterCount(count, "for AttributeList")) return;
   while (!atClose(context_)) {
@@ -67,6 +132,8 @@ void OsgtStateSetReader::readAttributeList(sg::StateSet& stateSet) {
       if (auto program = readProgram(header)) stateSet.program = *program;
     } else if (cls == OsgtClass::Viewport) {
       readViewportObject(header);
+    } else if (cls == OsgtClass::CullFace) {
+      if (auto faces = readCullFace(header)) culling.faces = *faces;
     } else {
       std::shared_ptr<const sg::Program> ignored;
       if (!context_.reuse(header, ignored)) context_.skipUnknownObject(header, "AttributeList");

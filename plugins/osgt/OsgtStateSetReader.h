@@ -1,6 +1,7 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 
 #include "OsgtReadContext.h"
 #include "sg/state/StateSet.h"
@@ -8,7 +9,8 @@
 namespace hes::osgt {
 
 // Reads osg::StateSet and what it holds that HES has a place for: an osg::Program with its
-// shaders, osg::Texture2D per unit with its image's file name, and uniforms. Other attributes
+// shaders, osg::Texture2D per unit with its image's file name, uniforms, and face culling (the
+// GL_CULL_FACE mode with osg::CullFace). Other attributes
 // (osg::Material, osg::BlendFunc, ...) are skipped with a warning.
 class OsgtStateSetReader {
  public:
@@ -20,7 +22,14 @@ class OsgtStateSetReader {
   std::shared_ptr<const glm::ivec4> readViewportObject(const OsgtObjectHeader& header);
 
  private:
-  void readAttributeList(sg::StateSet& stateSet);
+  // GL_CULL_FACE and osg::CullFace as found; they make StateSet::faceCulling together.
+  struct Culling {
+    std::optional<bool> enabled;
+    std::optional<sg::FaceCulling> faces;
+  };
+  void readModeList(Culling& culling);
+  void readAttributeList(sg::StateSet& stateSet, Culling& culling);
+  std::shared_ptr<const sg::FaceCulling> readCullFace(const OsgtObjectHeader& header);
   void readTextureAttributeList(sg::StateSet& stateSet);
   void readUniformList(sg::StateSet& stateSet);
   void skipAttributeValue();

@@ -68,7 +68,20 @@ void OsgtStateSetWriter::write(const sg::StateSet& stateSet) {
     out_.begin().word("UniqueID").number(id).end();
   } else {
     out_.begin().word("UniqueID").number(state_.assignId(&stateSet)).end();
-    if (!stateSet.program.empty()) writeProgram(stateSet.program);
+    const bool culling = stateSet.faceCulling.has_value();
+    const bool cullFace = culling && *stateSet.faceCulling != sg::FaceCulling::Off;
+    if (culling) {
+      out_.begin().word("ModeList").number(1).openHere();
+      out_.line(cullFace ? "GL_CULL_FACE ON" : "GL_CULL_FACE OFF");
+      out_.close();
+    }
+    const int attributes = (stateSet.program.empty() ? 0 : 1) + (cullFace ? 1 : 0);
+    if (attributes > 0) {
+      out_.begin().word("AttributeList").number(attributes).openHere();
+      if (!stateSet.program.empty()) writeProgram(stateSet.program);
+      if (cullFace) writeCullFace(*stateSet.faceCulling);
+      out_.close();
+    }
     if (!stateSet.textures.empty()) writeTextures(stateSet);
     if (!stateSet.uniforms.empty()) {
       out_.begin().word("UniformList").number(std::int64_t(stateSet.uniforms.size())).openHere();
@@ -81,8 +94,16 @@ void OsgtStateSetWriter::write(const sg::StateSet& stateSet) {
   out_.close();
 }
 
+void OsgtStateSetWriter::writeCullFace(sg::FaceCulling faces) {
+  out_.open("osg::CullFace");
+  out_.begin().word("UniqueID").number(out_.nextId()).end();
+  // BACK is the default, which OpenSceneGraph does not write.
+  if (faces != sg::FaceCulling::Back) out_.begin().word("Mode").word(cullFaceModeName(faces)).end();
+  out_.close();
+  out_.line("Value OFF");
+}
+
 void OsgtStateSetWriter::writeProgram(const sg::Program& program) {
-  out_.open("AttributeList 1");
   out_.open("osg::Program");
   out_.begin().word("UniqueID").number(out_.nextId()).end();
   if (!program.name.empty()) out_.begin().word("Name").quoted(program.name).end();
@@ -105,7 +126,6 @@ void OsgtStateSetWriter::writeProgram(const sg::Program& program) {
   out_.close();
   // The override flags of the attribute; OpenSceneGraph writes OFF when there are none.
   out_.line("Value OFF");
-  out_.close();
 }
 
 void OsgtStateSetWriter::writeTextures(const sg::StateSet& stateSet) {

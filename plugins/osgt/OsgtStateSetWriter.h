@@ -16,6 +16,7 @@ class OsgtStateSetWriter {
 
  private:
   void writeProgram(const sg::Program& program);
+  void writeCullFace(sg::FaceCulling faces);
   void writeTextures(const sg::StateSet& stateSet);
   void writeTexture(const sg::Texture& texture);
   void writeImage(const sg::Image& image);

@@ -105,6 +105,20 @@ void writePpm(const fs::path& file) {
 }
 
 // (a) What HES writes, osgconv reads without a word and writes back with the same geometry.
+// The face culling of every state set that has one, in traversal order (all children, switched
+// off too). osgconv may add state sets of its own, without culling.
+struct CullingCollector : sg::ConstVisitor {
+  CullingCollector() : sg::ConstVisitor(sg::TraversalMode::AllChildren) {}
+  void apply(const sg::Node& node) override {
+    if (node.stateSet && node.stateSet->faceCulling) found.push_back(*node.stateSet->faceCulling);
+  }
+  void apply(const sg::Group& group) override {
+    apply(static_cast<const sg::Node&>(group));
+    traverse(group);
+  }
+  std::vector<sg::FaceCulling> found;
+};
+
 TEST(OsgtInterop, OsgconvReadsTheSceneHesWrites) {
   SKIP_WITHOUT_OSGCONV();
   hes_test::TempDir dir;
@@ -140,6 +154,12 @@ TEST(OsgtInterop, OsgconvReadsTheSceneHesWrites) {
   ASSERT_TRUE(state.textures.at(2).image);
   EXPECT_EQ(state.textures.at(2).image->fileName, "liver texture.ppm");
   EXPECT_EQ(state.uniforms.size(), scene->stateSet->uniforms.size());
+  EXPECT_EQ(state.faceCulling, sg::FaceCulling::Front);
+  // Every culling setting of the scene comes back, BACK too (which OSG does not write).
+  CullingCollector wrote, read;
+  scene->accept(wrote);
+  back->accept(read);
+  EXPECT_EQ(wrote.found, read.found);
 
   // Tangents ride in a vertex attribute array that HES's user data names.
   std::size_t withTangents = 0;

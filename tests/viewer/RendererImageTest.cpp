@@ -278,6 +278,51 @@ TEST_F(RendererImage, OverallColourAndWireframe) {
   EXPECT_GT(ImageMeasures::of(*wire, kBlack).coverage, 0.05 * filled.coverage);
 }
 
+TEST_F(RendererImage, FaceCullingFollowsTheNearestStateSet) {
+  // The square faces the home view: its front is what the camera sees.
+  auto square = hes_test::makeSquare(1.0);
+  const auto camera = homeCamera(*square);
+  const auto coverage = [&](const sg::Node& scene) {
+    return ImageMeasures::of(*render(scene, camera), kBlack).coverage;
+  };
+  const double shown = coverage(*square);
+  ASSERT_GT(shown, 0.2);
+  square->getOrCreateStateSet().faceCulling = sg::FaceCulling::Back;
+  EXPECT_NEAR(coverage(*square), shown, 1e-9);
+  square->getOrCreateStateSet().faceCulling = sg::FaceCulling::Front;
+  EXPECT_EQ(coverage(*square), 0.0);
+  square->getOrCreateStateSet().faceCulling = sg::FaceCulling::FrontAndBack;
+  EXPECT_EQ(coverage(*square), 0.0);
+
+  // Unset inherits the parent's; a child's own setting wins; nothing leaks to a sibling.
+  square->getOrCreateStateSet().faceCulling.reset();
+  auto parent = sg::Group::create();
+  parent->getOrCreateStateSet().faceCulling = sg::FaceCulling::Front;
+  parent->addChild(square);
+  EXPECT_EQ(coverage(*parent), 0.0);
+  square->getOrCreateStateSet().faceCulling = sg::FaceCulling::Off;
+  EXPECT_NEAR(coverage(*parent), shown, 1e-9);
+  square->getOrCreateStateSet().faceCulling.reset();
+  auto root = sg::Group::create();
+  root->addChild(parent);
+  root->addChild(hes_test::makeSquare(1.0));
+  EXPECT_NEAR(coverage(*root), shown, 1e-9);
+}
+
+TEST_F(RendererImage, BackFaceCullingLeavesAClosedSurfaceAsItWas) {
+  auto sphere = hes_test::makeSphere(1.0);
+  const auto camera = homeCamera(*sphere);
+  auto both = render(*sphere, camera);
+  sphere->getOrCreateStateSet().faceCulling = sg::FaceCulling::Back;
+  auto front = render(*sphere, camera);
+  EXPECT_LT(hes_test::differentFraction(*both, *front), 0.001);
+  // Culling the front shows the inside instead, in the same outline (two-sided lighting shades
+  // the inner far half as the outer near one, so the pixels need not differ).
+  sphere->getOrCreateStateSet().faceCulling = sg::FaceCulling::Front;
+  EXPECT_NEAR(ImageMeasures::of(*render(*sphere, camera), kBlack).coverage,
+              ImageMeasures::of(*both, kBlack).coverage, 0.01);
+}
+
 TEST_F(RendererImage, InconsistentGeometryIsReportedNotDrawn) {
   auto sphere = hes_test::makeSphere(1.0);
   sphere->primitives[0].indices.push_back(1000000);

@@ -150,6 +150,41 @@ TEST(LiverScene, BuildsTheGraphWithThePapersState) {
   EXPECT_EQ(std::get<int>(state.findUniform(N::kNormalMap)->value), 1);
 }
 
+TEST(LiverScene, CullsTheBackFacesOfAClosedOutwardSurfaceOnly) {
+  const auto cullingOf = [](const hp::SurfaceMesh& mesh) {
+    auto built = hp::buildLiverScene(mesh, *smallTextures(), {});
+    return geometryOf(*std::get<sg::ref_ptr<sg::Group>>(built)).stateSet->faceCulling;
+  };
+  auto closed = texturedOctahedron(false);
+  EXPECT_EQ(cullingOf(*closed), sg::FaceCulling::Back);
+
+  // One triangle missing: the inside shows through the hole, so both sides are drawn.
+  auto open = texturedOctahedron(false);
+  open->mesh.delete_face(*open->mesh.faces().begin(), false);
+  open->mesh.garbage_collection();
+  EXPECT_FALSE(cullingOf(*open).has_value());
+
+  // Wound inward (every triangle reversed): culling the back would show the inside only.
+  auto inward = hp::SurfaceMesh::create();
+  auto& m = inward->mesh;
+  m.request_halfedge_texcoords2D();
+  std::vector<hp::TriMesh::VertexHandle> v;
+  for (auto vh : closed->mesh.vertices())
+    v.push_back(m.add_vertex(closed->mesh.point(vh)));
+  for (auto f : closed->mesh.faces()) {
+    std::vector<hp::TriMesh::VertexHandle> corners;
+    for (auto fv : closed->mesh.fv_range(f))
+      corners.insert(corners.begin(), v[std::size_t(fv.idx())]);
+    m.add_face(corners);
+  }
+  for (auto f : m.faces())
+    for (auto h : m.fh_range(f)) {
+      const auto& p = m.point(m.to_vertex_handle(h));
+      m.set_texcoord2D(h, hp::TriMesh::TexCoord2D(float(p[0]), float(p[1])));
+    }
+  EXPECT_FALSE(cullingOf(*inward).has_value());
+}
+
 TEST(LiverScene, RefusesMissingTextures) {
   auto textures = smallTextures();
   textures->normalMap = nullptr;

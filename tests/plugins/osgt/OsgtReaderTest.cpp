@@ -488,6 +488,7 @@ TEST(OsgtReader, ReadsStateSetsAsOsgconvWritesThem) {
     }
   }
 })");
+
   sg::NodeResult result = readOsgtText(text);
   ASSERT_TRUE(result.ok()) << result.message();
   const sg::StateSet& s = *result.object()->stateSet;
@@ -518,6 +519,69 @@ TEST(OsgtReader, ReadsStateSetsAsOsgconvWritesThem) {
   EXPECT_EQ(s.findUniform("iv"), nullptr);
   EXPECT_TRUE(hasWarning(result, "INT_VEC2", 0));
   EXPECT_TRUE(hasWarning(result, "osg::Material", 0));
+}
+
+// GL_CULL_FACE and osg::CullFace as OpenSceneGraph 3.6 writes them: the mode switches culling,
+// the attribute (Mode left out when BACK) says which faces; flags may be joined by '|'.
+TEST(OsgtReader, ReadsFaceCullingAsOsgconvWritesIt) {
+  const auto cullingOf = [](const std::string& modes, const std::string& attributes) {
+    const std::string text = osgtText(
+        "osg::Group {\n  UniqueID 1\n  StateSet TRUE {\n"
+        "    osg::StateSet {\n      UniqueID 2\n" +
+        modes + attributes + "    }\n  }\n}\n");
+    sg::NodeResult result = readOsgtText(text);
+    EXPECT_TRUE(result.ok()) << result.message();
+    EXPECT_TRUE(result.warnings.empty()) << result.warnings.front().format();
+    return result.ok() ? result.object()->stateSet->faceCulling : std::nullopt;
+  };
+  const std::string on = "      ModeList 1 {\n        GL_CULL_FACE ON \n      }\n";
+  const auto cullFace = [](const std::string& mode) {
+    return "      AttributeList 1 {\n        osg::CullFace {\n          UniqueID 3 \n" + mode +
+           "        }\n        Value OFF \n      }\n";
+  };
+  EXPECT_EQ(cullingOf(on, cullFace("")), sg::FaceCulling::Back);
+  EXPECT_EQ(cullingOf(on, ""), sg::FaceCulling::Back);  // OpenGL's glCullFace default
+  EXPECT_EQ(cullingOf(on, cullFace("          Mode FRONT \n")), sg::FaceCulling::Front);
+  EXPECT_EQ(cullingOf(on, cullFace("          Mode FRONT_AND_BACK \n")),
+            sg::FaceCulling::FrontAndBack);
+  EXPECT_EQ(cullingOf("      ModeList 2 {\n        GL_LIGHTING OFF\n"
+                      "        GL_CULL_FACE ON|OVERRIDE\n      }\n",
+                      cullFace("          Mode FRONT\n")),
+            sg::FaceCulling::Front);
+  EXPECT_EQ(cullingOf("      ModeList 1 {\n        GL_CULL_FACE OFF|PROTECTED\n      }\n",
+                      cullFace("          Mode FRONT\n")),
+            sg::FaceCulling::Off);
+  // The attribute alone does nothing; an inherited mode is the parent's.
+  EXPECT_EQ(cullingOf("", cullFace("          Mode FRONT\n")), std::nullopt);
+  EXPECT_EQ(cullingOf("      ModeList 1 {\n        GL_CULL_FACE INHERIT\n      }\n", ""),
+            std::nullopt);
+}
+
+TEST(OsgtReader, WarnsOfFaceCullingItCannotRead) {
+  const std::string text = osgtText(R"(osg::Group {
+  UniqueID 1
+  StateSet TRUE {
+    osg::StateSet {
+      UniqueID 2
+      ModeList 1 {
+        GL_CULL_FACE MAYBE
+      }
+      AttributeList 1 {
+        osg::CullFace {
+          UniqueID 3
+          Mode SIDEWAYS
+        }
+        Value OFF
+      }
+    }
+  }
+})");
+  sg::NodeResult result = readOsgtText(text);
+  ASSERT_TRUE(result.ok()) << result.message();
+  EXPECT_TRUE(hasWarning(result, "GL_CULL_FACE value 'MAYBE' not understood", 11))
+      << (result.warnings.empty() ? "no warnings" : result.warnings.front().format());
+  EXPECT_TRUE(hasWarning(result, "unknown CullFace mode", 16));
+  EXPECT_FALSE(result.object()->stateSet->faceCulling.has_value());
 }
 
 TEST(OsgtReader, CameraTakesItsViewportFromTheSharedObject) {

@@ -89,6 +89,7 @@ sg::ref_ptr<sg::StateSet> makeState() {
   state->setUniform("fresnel", glm::vec4(0.09f, 0.25f, 1e-8f, -4.0f));
   state->setUniform("normalMatrix", glm::mat3(1, 2, 3, 4, 5, 6, 7, 8, 9.5f));
   state->setUniform("model", glm::mat4(glm::translate(glm::mat4(1.0f), glm::vec3(1, 2, 3))));
+  state->faceCulling = sg::FaceCulling::Front;
   return state;
 }
 
@@ -113,12 +114,15 @@ sg::ref_ptr<sg::Group> makeOsgtTestScene() {
                       glm::rotate(glm::dmat4(1.0), 0.3, glm::dvec3(1.0, 2.0, 3.0)) *
                       glm::scale(glm::dmat4(1.0), glm::dvec3(1.0, 1.0, 2.0));
   transform->addChild(mesh);
+  transform->getOrCreateStateSet().faceCulling = sg::FaceCulling::Off;  // a mode, no attribute
   root->addChild(transform);
 
   auto sw = sg::Switch::create();
   sw->name = "choice";
+  sw->getOrCreateStateSet().faceCulling = sg::FaceCulling::Back;  // OSG leaves BACK unwritten
   auto off = sg::Group::create();
   off->name = "off";
+  off->getOrCreateStateSet().faceCulling = sg::FaceCulling::FrontAndBack;
   sw->addChild(off, false);
   sw->addChild(mesh, true);
   auto leaf = sg::Node::create();
@@ -219,6 +223,7 @@ class SceneComparer {
       return;
     }
     seenState_[e] = a;
+    EXPECT_EQ(e->faceCulling, a->faceCulling);
     EXPECT_EQ(e->program.name, a->program.name);
     ASSERT_EQ(e->program.shaders.size(), a->program.shaders.size());
     for (std::size_t i = 0; i < e->program.shaders.size(); ++i) {

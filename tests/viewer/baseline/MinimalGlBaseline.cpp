@@ -1,8 +1,9 @@
 // hes-gl-baseline FILE WxH FRAMES [OUTPUT.png]: the yardstick for the renderer's cost. It draws the
 // first geometry of a scene with plain OpenGL calls (no scene graph, no caches, no sorting), with
-// the program the geometry's state set names (or the default one), its uniforms and textures, from
-// the same home view as hes-view, and prints frame_ms_mean and frame_ms_median last. Compare it
-// with `hes-view FILE --offscreen WxH --frames FRAMES` run on the same machine at the same time.
+// the program the geometry's state set names (or the default one), its uniforms, textures and
+// face culling, from the same home view as hes-view, and prints frame_ms_mean and
+// frame_ms_median last. Compare it with `hes-view FILE --offscreen WxH --frames FRAMES` run on
+// the same machine at the same time.
 
 #include <epoxy/gl.h>
 
@@ -194,6 +195,13 @@ int main(int argc, char** argv) {
 
   glViewport(0, 0, width, height);
   glEnable(GL_DEPTH_TEST);
+  // The state set's face culling, as the renderer applies it (the liver's: back faces).
+  if (state && state->faceCulling && *state->faceCulling != sg::FaceCulling::Off) {
+    glEnable(GL_CULL_FACE);
+    glCullFace(*state->faceCulling == sg::FaceCulling::Back    ? GL_BACK
+               : *state->faceCulling == sg::FaceCulling::Front ? GL_FRONT
+                                                               : GL_FRONT_AND_BACK);
+  }
   glClearColor(camera.clearColor.r, camera.clearColor.g, camera.clearColor.b, 1.0f);
   std::vector<double> ms;
   for (int i = 0; i <= frames; ++i) {

@@ -7,6 +7,7 @@ namespace hes::render {
 ResolvedState ResolvedState::overriddenBy(const sg::StateSet& stateSet) const {
   ResolvedState out = *this;
   if (!stateSet.program.empty()) out.program = &stateSet.program;
+  if (stateSet.faceCulling) out.faceCulling = *stateSet.faceCulling;
   for (const auto& [unit, texture] : stateSet.textures)
     out.textures[unit] = &texture;
   for (const sg::Uniform& uniform : stateSet.uniforms) {

@@ -53,7 +53,19 @@ struct PreparedState {
   std::vector<BoundTexture> textures;
   int textureMask = 0;
   std::vector<BoundUniform> uniforms;
+  sg::FaceCulling faceCulling = sg::FaceCulling::Off;
 };
+
+void applyFaceCulling(sg::FaceCulling culling) {
+  if (culling == sg::FaceCulling::Off) {
+    glDisable(GL_CULL_FACE);
+    return;
+  }
+  glEnable(GL_CULL_FACE);
+  glCullFace(culling == sg::FaceCulling::Back    ? GL_BACK
+             : culling == sg::FaceCulling::Front ? GL_FRONT
+                                                 : GL_FRONT_AND_BACK);
+}
 
 bool compatible(GLenum type, const sg::UniformValue& value) {
   switch (value.index()) {
@@ -165,6 +177,7 @@ void Renderer::beginFrame(const sg::Node& scene) {
     const ResolvedState& state = list_.states[i];
     PreparedState& p = prepared[i];
     p.program = &programs_->get(state.program);
+    p.faceCulling = state.faceCulling;
     for (const auto& [unit, texture] : state.textures) {
       const GLuint id = textures_->texture(*texture, frame_);
       if (id == 0) continue;
@@ -200,6 +213,7 @@ void Renderer::drawView(const glm::dmat4& view, const glm::dmat4& projection,
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LESS);
   glDepthMask(GL_TRUE);
+  sg::FaceCulling currentCulling = sg::FaceCulling::Off;
   glDisable(GL_CULL_FACE);
   glPolygonMode(GL_FRONT_AND_BACK, settings.wireframe ? GL_LINE : GL_FILL);
 
@@ -232,6 +246,10 @@ void Renderer::drawView(const glm::dmat4& view, const glm::dmat4& projection,
     }
     if (item.state != currentState) {
       currentState = item.state;
+      if (state.faceCulling != currentCulling) {
+        currentCulling = state.faceCulling;
+        applyFaceCulling(currentCulling);
+      }
       for (const BoundTexture& t : state.textures) {
         glActiveTexture(GL_TEXTURE0 + t.unit);
         glBindTexture(GL_TEXTURE_2D, t.texture);
@@ -277,6 +295,7 @@ void Renderer::drawView(const glm::dmat4& view, const glm::dmat4& projection,
   }
   glBindVertexArray(0);
   glUseProgram(0);
+  if (currentCulling != sg::FaceCulling::Off) glDisable(GL_CULL_FACE);  // overlays draw after
 }
 
 void Renderer::endFrame() {

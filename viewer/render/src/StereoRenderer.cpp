@@ -168,9 +168,9 @@ void StereoRenderer::render(Renderer& renderer, const sg::Node& scene, const Vie
       break;
     case StereoMode::SideBySide:
     case StereoMode::OverUnder:
+      Renderer::clear(viewport, camera.clearColor);
       for (Eye eye : {Eye::Left, Eye::Right}) {
         const glm::ivec4 area = eyeViewport(mode, eye, viewport);
-        Renderer::clear(area, camera.clearColor);
         draw(eye, area);
       }
       break;

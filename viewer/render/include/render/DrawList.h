@@ -18,6 +18,7 @@ struct ResolvedState {
   const sg::Program* program = nullptr;  // null: the default program
   std::map<unsigned, const sg::Texture*> textures;
   std::vector<const sg::Uniform*> uniforms;
+  sg::FaceCulling faceCulling = sg::FaceCulling::Off;
 
   // This state with `stateSet` on top of it.
   ResolvedState overriddenBy(const sg::StateSet& stateSet) const;
