@@ -141,6 +141,7 @@ sg::ref_ptr<sg::Geometry> cookTorranceSphere(sg::ref_ptr<sg::Image> colour,
   return sphere;
 }
 
+using hes_test::ImageMeasures;
 const glm::ivec3 kBlack(0, 0, 0);
 const glm::ivec3 kFlatNormal(128, 128, 255);
 
@@ -290,6 +291,42 @@ TEST_F(CookTorranceImage, TheColourTextureShows) {
 
 // hes-view's --no-specular and --no-normal-map reach the shader: a cook_torrance sphere with a
 // bumpy normal map, written as .osgt beside its textures, rendered three ways.
+// Deferred shading (Renderer.h, Shading) gives the forward picture: the paper's program with a
+// colour texture, a bumpy normal map, its highlights and the haptic tip's dent, in mono and in
+// each stereo layout; llvmpipe's interpolation and ours round alike almost everywhere.
+TEST_F(CookTorranceImage, DeferredShadingGivesTheForwardPicture) {
+  auto sphere = cookTorranceSphere(hes_test::makeChecker(64, 8), bumpyNormalMap(256, 12));
+  const auto camera = homeCamera(*sphere);
+  const auto both = [&](const char* what) {
+    renderer->settings.shading = hes::render::Shading::Forward;
+    auto forward = render(*sphere, camera);
+    EXPECT_EQ(renderer->lastFrame().deferredItems, 0u) << what;
+    renderer->settings.shading = hes::render::Shading::Deferred;
+    auto deferred = render(*sphere, camera);
+    EXPECT_EQ(renderer->lastFrame().deferredItems, 1u) << what;
+    keep(*deferred, std::string("deferred_") + what);
+    EXPECT_GT(ImageMeasures::of(*deferred, kBlack).coverage, 0.1) << what;
+    // The bumps' one-pixel glints move with the last bit of a normal, and the textures' level
+    // of detail comes from neighbouring pixels' coordinates rather than the triangle's plane:
+    // a level or two here and there, few pixels more than 8.
+    EXPECT_LT(hes_test::differentFraction(*forward, *deferred, 8), 0.02) << what;
+    EXPECT_LT(meanDifference(*forward, *deferred, modelMask(*forward, kBlack)), 2.5) << what;
+    RecordProperty(std::string("different_") + what,
+                   std::to_string(hes_test::differentFraction(*forward, *deferred, 8)));
+    EXPECT_TRUE(renderer->takeWarnings().empty()) << what;
+  };
+  both("sphere");
+  hes::render::Indentation& dent = renderer->settings.indentation;
+  dent.center = glm::dvec3(0.0, -1.0, 0.0);
+  dent.direction = glm::dvec3(0.0, 1.0, 0.0);
+  dent.tipRadius = 0.5;
+  dent.depth = 0.3;
+  both("dent");
+  dent.depth = 0.0;
+  renderer->settings.specular = false;
+  both("no_specular");
+}
+
 TEST(CookTorranceHesView, NoSpecularAndNoNormalMapOptionsChangeTheFrame) {
   auto context = hes::render::EglSurfacelessContext::create();
   if (auto* why = std::get_if<std::string>(&context))

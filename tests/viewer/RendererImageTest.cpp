@@ -228,10 +228,16 @@ TEST_F(RendererImage, DrawsAreSortedByProgram) {
     t->addChild(hes_test::makeSphere(1.0));
     root->addChild(t);
   }
+  renderer->settings.shading = hes::render::Shading::Forward;
   render(*root, homeCamera(*root));
   EXPECT_EQ(renderer->lastFrame().drawItems, 6u);
   EXPECT_EQ(renderer->lastFrame().programChanges, 2u);
   EXPECT_EQ(renderer->cachedPrograms(), 2u);
+  // Deferred, each program is bound once to capture and its resolve program once to shade.
+  renderer->settings.shading = hes::render::Shading::Deferred;
+  render(*root, homeCamera(*root));
+  EXPECT_EQ(renderer->lastFrame().deferredItems, 6u);
+  EXPECT_EQ(renderer->lastFrame().programChanges, 4u);
 }
 
 TEST_F(RendererImage, GlObjectsOfRemovedNodesAreFreed) {
@@ -321,6 +327,65 @@ TEST_F(RendererImage, BackFaceCullingLeavesAClosedSurfaceAsItWas) {
   sphere->getOrCreateStateSet().faceCulling = sg::FaceCulling::Front;
   EXPECT_NEAR(ImageMeasures::of(*render(*sphere, camera), kBlack).coverage,
               ImageMeasures::of(*both, kBlack).coverage, 0.01);
+}
+
+// Deferred shading takes the big triangle meshes and leaves the rest to a forward pass after
+// it, which their depth hides as it should.
+TEST_F(RendererImage, DeferredMeshesHideForwardOnesBehindThemAndNotInFront) {
+  renderer->settings.shading = hes::render::Shading::Deferred;
+  auto big = hes_test::makeSphere(1.0, 96, 48);  // 9,216 triangles: deferred
+  const auto camera = homeCamera(*big);
+  auto alone = render(*big, camera);
+  ASSERT_EQ(renderer->lastFrame().deferredItems, 1u);
+  const auto withSmall = [&](double y) {
+    auto root = sg::Group::create();
+    root->addChild(big);
+    auto moved = sg::Transform::create();
+    moved->matrix = glm::translate(glm::dmat4(1.0), glm::dvec3(0.0, y, 0.0));
+    auto small = hes_test::makeSphere(0.3, 12, 6);  // 144 triangles: forward
+    small->colors = {glm::vec4(1, 0, 0, 1)};
+    small->colorBinding = sg::Binding::Overall;
+    small->dirty();
+    moved->addChild(small);
+    root->addChild(moved);
+    auto image = render(*root, camera);
+    EXPECT_EQ(renderer->lastFrame().deferredItems, 1u);
+    EXPECT_EQ(renderer->lastFrame().drawItems, 2u);
+    return image;
+  };
+  // The home view looks along +y: y = +1.5 is behind the big sphere, y = -1.5 in front of it.
+  EXPECT_EQ(hes_test::differentFraction(*alone, *withSmall(1.5), 0), 0.0);
+  auto front = withSmall(-1.5);
+  keep(*front, "deferred_with_forward_in_front");
+  EXPECT_GT(hes_test::differentFraction(*alone, *front, 8), 0.02);
+  EXPECT_GT(ImageMeasures::of(*front, kBlack).meanColor.r,
+            1.05 * ImageMeasures::of(*front, kBlack).meanColor.g);
+}
+
+TEST_F(RendererImage, WhatDeferredShadingLeavesToTheForwardPass) {
+  auto big = hes_test::makeSphere(1.0, 96, 48);
+  const auto camera = homeCamera(*big);
+  EXPECT_TRUE(renderer->shadesDeferred()) << "Automatic picks deferred on llvmpipe";
+  render(*big, camera);
+  EXPECT_EQ(renderer->lastFrame().deferredItems, 1u);
+  renderer->settings.wireframe = true;
+  render(*big, camera);
+  EXPECT_EQ(renderer->lastFrame().deferredItems, 0u) << "wireframe";
+  renderer->settings.wireframe = false;
+  renderer->settings.deferredMinTriangles = 10000;
+  render(*big, camera);
+  EXPECT_EQ(renderer->lastFrame().deferredItems, 0u) << "too few triangles";
+  renderer->settings.deferredMinTriangles = 1000;
+  auto strip = hes_test::makeSphere(1.0, 96, 48);
+  strip->primitives = {sg::PrimitiveSet::arrays(sg::PrimitiveMode::Triangles, 0,
+                                                std::uint32_t(strip->vertices.size() / 3 * 3))};
+  strip->dirty();
+  render(*strip, camera);
+  EXPECT_EQ(renderer->lastFrame().deferredItems, 0u) << "not an indexed triangle list";
+  renderer->settings.shading = hes::render::Shading::Forward;
+  EXPECT_FALSE(renderer->shadesDeferred());
+  render(*big, camera);
+  EXPECT_EQ(renderer->lastFrame().deferredItems, 0u);
 }
 
 TEST_F(RendererImage, InconsistentGeometryIsReportedNotDrawn) {

@@ -269,6 +269,9 @@ TEST_F(StereoImage, OverUnderDrawsTheLeftEyeOnTop) {
 }
 
 TEST_F(StereoImage, InterlacedRowsAlternateBetweenTheEyesTheTopRowTheLeftEyes) {
+  // The row mask takes the stencil that deferred shading needs: interlaced frames are shaded
+  // forward, and so are the eyes they are compared with, to the last bit.
+  renderer->settings.shading = hes::render::Shading::Forward;
   const StereoSettings s = settings(StereoMode::Interlaced);
   const auto left = renderEye(Eye::Left, s);
   const auto right = renderEye(Eye::Right, s);

@@ -39,6 +39,7 @@ int runOffscreen(sg::Registry& registry, const OffscreenRequest& request, std::o
   render::Renderer& renderer = *gl->renderer;
   renderer.settings.specular = request.specular;
   renderer.settings.normalMap = request.normalMap;
+  renderer.settings.shading = request.shading;
   render::FramebufferTarget& fbo = *gl->target;
   const glm::ivec4 viewport(0, 0, request.size.width, request.size.height);
 
@@ -112,7 +113,8 @@ int runOffscreen(sg::Registry& registry, const OffscreenRequest& request, std::o
         << "screen_distance: " << stereo.screenDistance << "\n"
         << "swap_eyes: " << (stereo.swapEyes ? "yes" : "no") << "\n"
         << "split_aspect: " << (stereo.splitOwnAspect ? "eye" : "frame") << "\n";
-  out << "triangles: " << stats.triangles << "\n"
+  out << "shading: " << (stats.deferredItems > 0 ? "deferred" : "forward") << "\n"
+      << "triangles: " << stats.triangles << "\n"
       << "draw_calls: " << stats.drawCalls << "\n"
       << std::fixed << std::setprecision(3) << "load_ms: " << loadMs << "\n"
       << "first_frame_ms: " << firstMs << "\n"

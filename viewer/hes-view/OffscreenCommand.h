@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "ImageSize.h"
+#include "render/Renderer.h"
 #include "render/StereoSettings.h"
 #include "sg/io/Registry.h"
 
@@ -14,9 +15,10 @@ struct OffscreenRequest {
   std::vector<std::string> files;
   ImageSize size{1280, 720};
   int frames = 1;
-  std::string output;             // empty: no image written
-  bool specular = true;           // RenderSettings::specular (--no-specular)
-  bool normalMap = true;          // RenderSettings::normalMap (--no-normal-map)
+  std::string output;     // empty: no image written
+  bool specular = true;   // RenderSettings::specular (--no-specular)
+  bool normalMap = true;  // RenderSettings::normalMap (--no-normal-map)
+  render::Shading shading = render::Shading::Automatic;  // --shading
   render::StereoSettings stereo;  // --stereo, --eye-separation, --screen-distance, --swap-eyes
   // --quad-buffer-fallback none: quad-buffer without a stereo visual is an error (exit 1), not
   // stereo.quadBufferFallback. An offscreen framebuffer never has one.

@@ -186,6 +186,7 @@ bool WindowViewer::setUpGl() {
   renderer_ = std::move(std::get<std::unique_ptr<render::Renderer>>(made));
   renderer_->settings.specular = request_.specular;
   renderer_->settings.normalMap = request_.normalMap;
+  renderer_->settings.shading = request_.shading;
   auto stereo = render::StereoRenderer::create();
   if (auto* why = std::get_if<std::string>(&stereo)) {
     err_ << "hes-view: " << *why << "\n";

@@ -29,6 +29,7 @@ struct WindowRequest {
   WindowOptions window;
   bool specular = true;
   bool normalMap = true;
+  render::Shading shading = render::Shading::Automatic;
   render::StereoSettings stereo;
   std::optional<interact::InputScript> script;
   std::string screenshotPrefix = "hes-view-screenshot-";  // c writes PREFIX<N>.png

@@ -136,6 +136,12 @@ int main(int argc, char** argv) {
                "drop the shader's specular term (hes_SpecularEnabled 0), for comparison");
   app.add_flag("--no-normal-map", noNormalMap,
                "shade with the mesh's normals, not the normal map (hes_NormalMapEnabled 0)");
+  std::string shading = "auto";
+  app.add_option("--shading", shading,
+                 "forward, deferred (a visibility buffer: each covered pixel shaded once) or auto "
+                 "(deferred on a software rasteriser such as llvmpipe; the default)")
+      ->check(CLI::IsMember({"auto", "forward", "deferred"}))
+      ->type_name("MODE");
   std::string stereoMode = "mono", fallback = "anaglyph";
   app.add_option("--stereo", stereoMode, "stereo mode: " + hes::render::stereoModeNames())
       ->type_name("MODE");
@@ -181,6 +187,9 @@ int main(int argc, char** argv) {
   }
   request.specular = !noSpecular;
   request.normalMap = !noNormalMap;
+  request.shading = shading == "forward"    ? hes::render::Shading::Forward
+                    : shading == "deferred" ? hes::render::Shading::Deferred
+                                            : hes::render::Shading::Automatic;
   request.files = files;
 
   const bool flow = dicomOption->count() + volumeOption->count() + caseOption->count() > 0;
@@ -247,6 +256,7 @@ int main(int argc, char** argv) {
   window.files = files;
   window.specular = request.specular;
   window.normalMap = request.normalMap;
+  window.shading = request.shading;
   window.stereo = request.stereo;
   window.screenshotPrefix = screenshotPrefix;
   // The clinic flow ends with a model to poke: the simulated device unless one is named.

@@ -75,6 +75,7 @@ void GeometryCache::upload(GlGeometry& entry) {
   entry.draws.clear();
   entry.attributeMask = 0;
   entry.triangles = 0;
+  entry.triangleList = false;
   entry.drawable = false;
   entry.constantColor = glm::vec4(1.0f);
   entry.constantNormal = glm::vec3(0.0f, 0.0f, 1.0f);
@@ -147,6 +148,14 @@ void GeometryCache::upload(GlGeometry& entry) {
       draw.count = GLsizei(set.count);
     }
     if (draw.count > 0) entry.draws.push_back(draw);
+  }
+  entry.vertexCount = GLsizei(n);
+  entry.triangleList = !entry.draws.empty();
+  std::uintptr_t next = 0;
+  for (const DrawCommand& draw : entry.draws) {
+    if (draw.mode != GL_TRIANGLES || !draw.indexed || draw.byteOffset != next)
+      entry.triangleList = false;
+    next = draw.byteOffset + std::uintptr_t(draw.count) * sizeof(std::uint32_t);
   }
   glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, entry.indexBuffer);
   glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(indices.size() * sizeof(std::uint32_t)),

@@ -36,6 +36,10 @@ struct GlGeometry {
   glm::vec4 constantColor{1.0f};
   glm::vec3 constantNormal{0.0f, 0.0f, 1.0f};
   std::uint64_t triangles = 0;
+  GLsizei vertexCount = 0;
+  // Every draw an indexed triangle list, one after the other from the index buffer's start:
+  // triangle t of the geometry is indices 3t..3t+2, which deferred shading relies on.
+  bool triangleList = false;
   bool drawable = false;  // false when the arrays are inconsistent (not drawn)
 };
 

@@ -3,6 +3,7 @@
 #include <epoxy/gl.h>
 
 #include <array>
+#include <memory>
 #include <string>
 #include <unordered_map>
 
@@ -41,6 +42,11 @@ struct GlProgram {
   std::string name;
   std::array<GLint, std::size_t(Builtin::Count)> builtins{};
   std::unordered_map<std::string, ActiveUniform> uniforms;
+  // Deferred shading (DeferredShaderPlan.h), where it was planned and built: this program was
+  // linked to capture its vertex outputs, `captureStride` vec4s per vertex, and `resolve` is its
+  // fragment shader run over the pixels of a triangle pass.
+  std::unique_ptr<GlProgram> resolve;
+  int captureStride = 0;
 
   GLint builtin(Builtin b) const { return builtins[std::size_t(b)]; }
 };

@@ -1,6 +1,7 @@
 #include "ProgramCache.h"
 
 #include "render/AttributeLocations.h"
+#include "render/DeferredShaderPlan.h"
 
 namespace hes::render {
 namespace {
@@ -71,13 +72,88 @@ static_assert(std::size(kBuiltinNames) == std::size_t(Builtin::Count));
 
 ProgramCache::ProgramCache(ShaderLibrary library) : library_(std::move(library)) {}
 
+namespace {
+
+void deleteProgram(const GlProgram& program) {
+  glDeleteProgram(program.id);
+  if (program.resolve) glDeleteProgram(program.resolve->id);
+}
+
+// The built-in locations and the active uniforms of a linked program.
+void introspect(GlProgram& out) {
+  for (std::size_t i = 0; i < std::size_t(Builtin::Count); ++i)
+    out.builtins[i] = glGetUniformLocation(out.id, kBuiltinNames[i]);
+  GLint count = 0;
+  glGetProgramiv(out.id, GL_ACTIVE_UNIFORMS, &count);
+  for (GLint i = 0; i < count; ++i) {
+    char name[256];
+    GLsizei length = 0;
+    GLint size = 0;
+    GLenum type = 0;
+    glGetActiveUniform(out.id, GLuint(i), sizeof(name), &length, &size, &type, name);
+    std::string uniformName(name, std::size_t(length));
+    // Arrays report "name[0]"; a state set names the array.
+    if (auto bracket = uniformName.find('['); bracket != std::string::npos)
+      uniformName.resize(bracket);
+    out.uniforms[uniformName] = {glGetUniformLocation(out.id, name), type};
+  }
+}
+
+GLuint compileStage(GLenum stage, const std::string& source, std::string& error) {
+  const GLuint id = glCreateShader(stage);
+  const char* text = source.c_str();
+  glShaderSource(id, 1, &text, nullptr);
+  glCompileShader(id);
+  GLint ok = GL_FALSE;
+  glGetShaderiv(id, GL_COMPILE_STATUS, &ok);
+  if (ok != GL_TRUE) {
+    error = infoLog(id, false);
+    glDeleteShader(id);
+    return 0;
+  }
+  return id;
+}
+
+// The resolve program of a deferred plan; null (and `error`) when it does not build.
+std::unique_ptr<GlProgram> buildResolve(const std::string& name, const DeferredShaderPlan& plan,
+                                        std::string& error) {
+  const GLuint vertex = compileStage(GL_VERTEX_SHADER, kDeferredResolveVertex, error);
+  if (!vertex) return nullptr;
+  const GLuint fragment = compileStage(GL_FRAGMENT_SHADER, plan.resolveFragment, error);
+  if (!fragment) {
+    glDeleteShader(vertex);
+    return nullptr;
+  }
+  auto out = std::make_unique<GlProgram>();
+  out->name = name + " (deferred)";
+  out->id = glCreateProgram();
+  glAttachShader(out->id, vertex);
+  glAttachShader(out->id, fragment);
+  glLinkProgram(out->id);
+  glDeleteShader(vertex);
+  glDeleteShader(fragment);
+  GLint ok = GL_FALSE;
+  glGetProgramiv(out->id, GL_LINK_STATUS, &ok);
+  if (ok != GL_TRUE) {
+    error = infoLog(out->id, true);
+    glDeleteProgram(out->id);
+    return nullptr;
+  }
+  introspect(*out);
+  return out;
+}
+
+}  // namespace
+
 ProgramCache::~ProgramCache() {
-  if (default_) glDeleteProgram(default_->id);
+  if (default_) deleteProgram(*default_);
   for (auto& [key, program] : programs_)
-    if (program) glDeleteProgram(program->id);
+    if (program) deleteProgram(*program);
 }
 
 bool ProgramCache::initialize(std::string& error) {
+  // Interleaved capture with gl_SkipComponents and sampler buffers of RGBA32F need OpenGL 4.0.
+  deferredCapable_ = epoxy_gl_version() >= 40;
   sg::Program program;
   program.name = "default";
   program.shaders = {{sg::ShaderStage::Vertex, "default.vert", ""},
@@ -108,6 +184,8 @@ std::vector<std::string> ProgramCache::takeWarnings() {
 std::unique_ptr<GlProgram> ProgramCache::build(const sg::Program& program,
                                                std::string& error) const {
   std::vector<GLuint> shaders;
+  std::string vertexSource, fragmentSource;
+  int vertexShaders = 0, fragmentShaders = 0, otherShaders = 0;
   auto cleanup = [&shaders] {
     for (GLuint s : shaders)
       glDeleteShader(s);
@@ -128,52 +206,67 @@ std::unique_ptr<GlProgram> ProgramCache::build(const sg::Program& program,
       }
       source = std::move(*loaded);
     }
-    const GLuint id = glCreateShader(stage);
-    shaders.push_back(id);
-    const char* text = source.c_str();
-    glShaderSource(id, 1, &text, nullptr);
-    glCompileShader(id);
-    GLint ok = GL_FALSE;
-    glGetShaderiv(id, GL_COMPILE_STATUS, &ok);
-    if (ok != GL_TRUE) {
+    if (stage == GL_VERTEX_SHADER) {
+      ++vertexShaders;
+      vertexSource = source;
+    } else if (stage == GL_FRAGMENT_SHADER) {
+      ++fragmentShaders;
+      fragmentSource = source;
+    } else {
+      ++otherShaders;
+    }
+    std::string log;
+    const GLuint id = compileStage(stage, source, log);
+    if (!id) {
       const std::string what = shader.name.empty()
                                    ? std::string(sg::toString(shader.stage)) + " shader source"
                                    : shader.name;
-      error = what + " does not compile: " + infoLog(id, false);
+      error = what + " does not compile: " + log;
       cleanup();
       return nullptr;
     }
+    shaders.push_back(id);
   }
-  auto out = std::make_unique<GlProgram>();
-  out->name = program.name;
-  out->id = glCreateProgram();
-  for (GLuint s : shaders)
-    glAttachShader(out->id, s);
-  glLinkProgram(out->id);
+  // One vertex and one fragment shader: the program may be shaded deferred, for which it is
+  // linked to capture its vertex outputs (this changes nothing for a plain draw).
+  std::optional<DeferredShaderPlan> plan;
+  if (deferredCapable_ && vertexShaders == 1 && fragmentShaders == 1 && otherShaders == 0)
+    plan = planDeferredShading(vertexSource, fragmentSource);
+  const auto link = [&](bool capture) {
+    auto linked = std::make_unique<GlProgram>();
+    linked->name = program.name;
+    linked->id = glCreateProgram();
+    for (GLuint s : shaders)
+      glAttachShader(linked->id, s);
+    if (capture) {
+      std::vector<const char*> names;
+      for (const std::string& n : plan->captureNames)
+        names.push_back(n.c_str());
+      glTransformFeedbackVaryings(linked->id, GLsizei(names.size()), names.data(),
+                                  GL_INTERLEAVED_ATTRIBS);
+    }
+    glLinkProgram(linked->id);
+    GLint ok = GL_FALSE;
+    glGetProgramiv(linked->id, GL_LINK_STATUS, &ok);
+    if (ok != GL_TRUE) {
+      error = "does not link: " + infoLog(linked->id, true);
+      glDeleteProgram(linked->id);
+      return std::unique_ptr<GlProgram>();
+    }
+    return linked;
+  };
+  std::unique_ptr<GlProgram> out;
+  if (plan) out = link(true);
+  if (out) {
+    std::string why;
+    out->resolve = buildResolve(program.name, *plan, why);
+    if (out->resolve) out->captureStride = plan->stride();
+  } else {
+    out = link(false);
+  }
   cleanup();  // a linked program keeps what it needs
-  GLint ok = GL_FALSE;
-  glGetProgramiv(out->id, GL_LINK_STATUS, &ok);
-  if (ok != GL_TRUE) {
-    error = "does not link: " + infoLog(out->id, true);
-    glDeleteProgram(out->id);
-    return nullptr;
-  }
-  for (std::size_t i = 0; i < std::size_t(Builtin::Count); ++i)
-    out->builtins[i] = glGetUniformLocation(out->id, kBuiltinNames[i]);
-  GLint count = 0;
-  glGetProgramiv(out->id, GL_ACTIVE_UNIFORMS, &count);
-  for (GLint i = 0; i < count; ++i) {
-    char name[256];
-    GLsizei length = 0;
-    GLint size = 0;
-    GLenum type = 0;
-    glGetActiveUniform(out->id, GLuint(i), sizeof(name), &length, &size, &type, name);
-    std::string uniformName(name, std::size_t(length));
-    // Arrays report "name[0]"; a state set names the array.
-    if (auto bracket = uniformName.find('['); bracket != std::string::npos)
-      uniformName.resize(bracket);
-    out->uniforms[uniformName] = {glGetUniformLocation(out->id, name), type};
-  }
+  if (!out) return nullptr;
+  introspect(*out);
   return out;
 }
 

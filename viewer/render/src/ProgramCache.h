@@ -41,6 +41,7 @@ class ProgramCache {
   // Null entries are programs that failed: they draw with the default.
   std::unordered_map<std::string, std::unique_ptr<GlProgram>> programs_;
   std::vector<std::string> warnings_;
+  bool deferredCapable_ = false;
 };
 
 }  // namespace hes::render

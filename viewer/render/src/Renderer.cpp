@@ -7,6 +7,7 @@
 #include <numeric>
 #include <unordered_set>
 
+#include "DeferredPass.h"
 #include "GeometryCache.h"
 #include "ProgramCache.h"
 #include "TextureCache.h"
@@ -55,17 +56,6 @@ struct PreparedState {
   std::vector<BoundUniform> uniforms;
   sg::FaceCulling faceCulling = sg::FaceCulling::Off;
 };
-
-void applyFaceCulling(sg::FaceCulling culling) {
-  if (culling == sg::FaceCulling::Off) {
-    glDisable(GL_CULL_FACE);
-    return;
-  }
-  glEnable(GL_CULL_FACE);
-  glCullFace(culling == sg::FaceCulling::Back    ? GL_BACK
-             : culling == sg::FaceCulling::Front ? GL_FRONT
-                                                 : GL_FRONT_AND_BACK);
-}
 
 bool compatible(GLenum type, const sg::UniformValue& value) {
   switch (value.index()) {
@@ -132,6 +122,11 @@ std::variant<std::unique_ptr<Renderer>, std::string> Renderer::create(ShaderLibr
   std::unique_ptr<Renderer> renderer(new Renderer(std::move(shaders)));
   std::string error;
   if (!renderer->programs_->initialize(error)) return "default program: " + error;
+  renderer->deferred_ = std::make_unique<DeferredPass>();
+  if (!renderer->deferred_->initialize()) renderer->deferred_.reset();
+  const std::string name = renderer->glRenderer();
+  renderer->softwareRasterizer_ =
+      name.find("llvmpipe") != std::string::npos || name.find("softpipe") != std::string::npos;
   return renderer;
 }
 
@@ -205,6 +200,75 @@ void Renderer::beginFrame(const sg::Node& scene) {
   });
 }
 
+namespace {
+
+// What every program in a view gets when it is bound.
+struct ViewUniforms {
+  glm::dmat4 view;
+  glm::dmat4 projection;
+  glm::ivec4 viewport;
+  glm::vec3 sceneCenter;
+  float sceneRadius;
+};
+
+void setViewUniforms(const GlProgram& program, const ViewUniforms& v,
+                     const RenderSettings& settings) {
+  setMatrix(program.builtin(Builtin::ViewMatrix), v.view);
+  setMatrix(program.builtin(Builtin::ProjectionMatrix), v.projection);
+  if (GLint l = program.builtin(Builtin::SceneCenter); l >= 0)
+    glUniform3fv(l, 1, glm::value_ptr(v.sceneCenter));
+  if (GLint l = program.builtin(Builtin::SceneRadius); l >= 0) glUniform1f(l, v.sceneRadius);
+  if (GLint l = program.builtin(Builtin::ViewportSize); l >= 0)
+    glUniform2f(l, float(v.viewport.z), float(v.viewport.w));
+  if (GLint l = program.builtin(Builtin::SpecularEnabled); l >= 0)
+    glUniform1i(l, settings.specular ? 1 : 0);
+  if (GLint l = program.builtin(Builtin::NormalMapEnabled); l >= 0)
+    glUniform1i(l, settings.normalMap ? 1 : 0);
+  setIndentation(program, settings.indentation, v.view);
+}
+
+void setItemUniforms(const GlProgram& program, const ViewUniforms& v, const glm::dmat4& model,
+                     const GlGeometry& geometry) {
+  const glm::dmat4 modelView = v.view * model;
+  setMatrix(program.builtin(Builtin::ModelMatrix), model);
+  setMatrix(program.builtin(Builtin::ModelViewMatrix), modelView);
+  setMatrix(program.builtin(Builtin::ModelViewProjectionMatrix), v.projection * modelView);
+  if (GLint l = program.builtin(Builtin::NormalMatrix); l >= 0) {
+    const glm::mat3 normal(glm::transpose(glm::inverse(glm::dmat3(modelView))));
+    glUniformMatrix3fv(l, 1, GL_FALSE, glm::value_ptr(normal));
+  }
+  if (GLint l = program.builtin(Builtin::AttributeMask); l >= 0)
+    glUniform1i(l, int(geometry.attributeMask));
+}
+
+void bindTextures(const std::vector<BoundTexture>& textures, FrameStatistics& stats) {
+  for (const BoundTexture& t : textures) {
+    glActiveTexture(GL_TEXTURE0 + t.unit);
+    glBindTexture(GL_TEXTURE_2D, t.texture);
+    glBindSampler(t.unit, t.sampler);
+    ++stats.textureBinds;
+  }
+}
+
+// Constant attribute values are context state, not VAO state: set them per draw.
+void setConstantAttributes(const GlGeometry& geometry) {
+  if (!(geometry.attributeMask & (1u << L::kNormal)))
+    glVertexAttrib3fv(L::kNormal, glm::value_ptr(geometry.constantNormal));
+  if (!(geometry.attributeMask & (1u << L::kColor)))
+    glVertexAttrib4fv(L::kColor, glm::value_ptr(geometry.constantColor));
+  if (!(geometry.attributeMask & (1u << L::kTexCoord0))) glVertexAttrib2f(L::kTexCoord0, 0, 0);
+  if (!(geometry.attributeMask & (1u << L::kTexCoord1))) glVertexAttrib2f(L::kTexCoord1, 0, 0);
+  if (!(geometry.attributeMask & (1u << L::kTangent))) glVertexAttrib4f(L::kTangent, 1, 0, 0, 1);
+}
+
+}  // namespace
+
+bool Renderer::shadesDeferred() const {
+  if (!deferred_) return false;
+  if (settings.shading == Shading::Automatic) return softwareRasterizer_;
+  return settings.shading == Shading::Deferred;
+}
+
 void Renderer::drawView(const glm::dmat4& view, const glm::dmat4& projection,
                         const glm::ivec4& viewport) {
   if (!prepared_) return;  // no beginFrame yet
@@ -217,32 +281,20 @@ void Renderer::drawView(const glm::dmat4& view, const glm::dmat4& projection,
   glDisable(GL_CULL_FACE);
   glPolygonMode(GL_FRONT_AND_BACK, settings.wireframe ? GL_LINE : GL_FILL);
 
-  const glm::vec3 sceneCenter(list_.bound.valid() ? list_.bound.center() : glm::dvec3(0.0));
-  const float sceneRadius = float(list_.bound.radius());
+  const ViewUniforms v{view, projection, viewport,
+                       glm::vec3(list_.bound.valid() ? list_.bound.center() : glm::dvec3(0.0)),
+                       float(list_.bound.radius())};
 
   GLuint currentProgram = 0;
   std::size_t currentState = std::size_t(-1);
-  for (std::size_t index : prepared_->order) {
-    const DrawItem& item = list_.items[index];
-    const PreparedState& state = prepared[item.state];
+  const auto bind = [&](const DrawItem& item, const PreparedState& state) {
     const GlProgram& program = *state.program;
     if (program.id != currentProgram) {
       glUseProgram(program.id);
       currentProgram = program.id;
       currentState = std::size_t(-1);
       ++stats_.programChanges;
-      setMatrix(program.builtin(Builtin::ViewMatrix), view);
-      setMatrix(program.builtin(Builtin::ProjectionMatrix), projection);
-      if (GLint l = program.builtin(Builtin::SceneCenter); l >= 0)
-        glUniform3fv(l, 1, glm::value_ptr(sceneCenter));
-      if (GLint l = program.builtin(Builtin::SceneRadius); l >= 0) glUniform1f(l, sceneRadius);
-      if (GLint l = program.builtin(Builtin::ViewportSize); l >= 0)
-        glUniform2f(l, float(viewport.z), float(viewport.w));
-      if (GLint l = program.builtin(Builtin::SpecularEnabled); l >= 0)
-        glUniform1i(l, settings.specular ? 1 : 0);
-      if (GLint l = program.builtin(Builtin::NormalMapEnabled); l >= 0)
-        glUniform1i(l, settings.normalMap ? 1 : 0);
-      setIndentation(program, settings.indentation, view);
+      setViewUniforms(program, v, settings);
     }
     if (item.state != currentState) {
       currentState = item.state;
@@ -250,38 +302,103 @@ void Renderer::drawView(const glm::dmat4& view, const glm::dmat4& projection,
         currentCulling = state.faceCulling;
         applyFaceCulling(currentCulling);
       }
-      for (const BoundTexture& t : state.textures) {
-        glActiveTexture(GL_TEXTURE0 + t.unit);
-        glBindTexture(GL_TEXTURE_2D, t.texture);
-        glBindSampler(t.unit, t.sampler);
-        ++stats_.textureBinds;
-      }
+      bindTextures(state.textures, stats_);
       if (GLint l = program.builtin(Builtin::TextureMask); l >= 0)
         glUniform1i(l, state.textureMask);
       for (const BoundUniform& u : state.uniforms)
         setUniform(u.location, u.uniform->value);
     }
+  };
 
+  // Large triangle meshes whose program has a resolve pass are captured here and shaded after
+  // a triangle pass; everything else is drawn forward after them, against their depth.
+  std::vector<bool> deferred(list_.items.size(), false);
+  if (shadesDeferred() && !settings.wireframe && DeferredPass::targetFits()) {
+    std::vector<DeferredPass::Slot> slots;
+    std::vector<std::size_t> slotItems;
+    for (std::size_t index : prepared_->order) {
+      const DrawItem& item = list_.items[index];
+      const PreparedState& state = prepared[item.state];
+      if (!state.program->resolve || slots.size() == DeferredPass::kMaxItems) continue;
+      const GlGeometry& geometry = geometries_->get(*item.geometry, frame_);
+      if (!geometry.drawable || !geometry.triangleList ||
+          geometry.triangles < settings.deferredMinTriangles)
+        continue;
+      bind(item, state);
+      setItemUniforms(*state.program, v, item.matrix, geometry);
+      setConstantAttributes(geometry);
+      deferred_->capture(slots.size(), geometry, state.program->captureStride);
+      slots.push_back({&geometry, state.faceCulling});
+      slotItems.push_back(index);
+      deferred[index] = true;
+      ++stats_.deferredItems;
+      stats_.drawCalls += geometry.draws.size();
+      stats_.triangles += geometry.triangles;
+    }
+    if (!slots.empty()) {
+      deferred_->drawTriangles(slots, viewport);
+      // One mesh (the liver): the depth alone says where it is. Several: the stencil says which.
+      const bool bySlot = slots.size() > 1;
+      deferred_->copyDepthTo(viewport, bySlot);
+      currentProgram = 0;
+      currentCulling = sg::FaceCulling::Off;
+      glDepthMask(GL_FALSE);
+      if (bySlot) {
+        glDisable(GL_DEPTH_TEST);
+        glEnable(GL_STENCIL_TEST);
+        glStencilMask(0);
+        glStencilOp(GL_KEEP, GL_KEEP, GL_KEEP);
+      } else {
+        glEnable(GL_DEPTH_TEST);
+        glDepthFunc(GL_GREATER);
+      }
+      glBindVertexArray(deferred_->emptyVertexArray());
+      for (std::size_t slot = 0; slot < slots.size(); ++slot) {
+        const DrawItem& item = list_.items[slotItems[slot]];
+        const PreparedState& state = prepared[item.state];
+        const GlProgram& resolve = *state.program->resolve;
+        if (resolve.id != currentProgram) {
+          glUseProgram(resolve.id);
+          currentProgram = resolve.id;
+          ++stats_.programChanges;
+          setViewUniforms(resolve, v, settings);
+        }
+        setItemUniforms(resolve, v, item.matrix, *slots[slot].geometry);
+        bindTextures(state.textures, stats_);
+        if (GLint l = resolve.builtin(Builtin::TextureMask); l >= 0)
+          glUniform1i(l, state.textureMask);
+        for (const BoundUniform& u : state.uniforms) {
+          auto found = resolve.uniforms.find(u.uniform->name);
+          if (found != resolve.uniforms.end() && compatible(found->second.type, u.uniform->value))
+            setUniform(found->second.location, u.uniform->value);
+        }
+        deferred_->bindForResolve(slot, resolve, viewport);
+        if (bySlot) glStencilFunc(GL_EQUAL, GLint(slot + 1), 0xff);
+        glDrawArrays(GL_TRIANGLES, 0, 3);
+        deferred_->resolved(slot);
+        ++stats_.drawCalls;
+      }
+      deferred_->unbindResolve();
+      currentProgram = 0;
+      glDisable(GL_STENCIL_TEST);
+      glStencilMask(0xff);
+      glStencilFunc(GL_ALWAYS, 0, 0xff);
+      glEnable(GL_DEPTH_TEST);
+      glDepthFunc(GL_LESS);
+      glDepthMask(GL_TRUE);
+      currentState = std::size_t(-1);
+    }
+  }
+
+  for (std::size_t index : prepared_->order) {
+    if (deferred[index]) continue;
+    const DrawItem& item = list_.items[index];
+    const PreparedState& state = prepared[item.state];
+    bind(item, state);
     const GlGeometry& geometry = geometries_->get(*item.geometry, frame_);
     if (!geometry.drawable) continue;
-    const glm::dmat4 modelView = view * item.matrix;
-    setMatrix(program.builtin(Builtin::ModelMatrix), item.matrix);
-    setMatrix(program.builtin(Builtin::ModelViewMatrix), modelView);
-    setMatrix(program.builtin(Builtin::ModelViewProjectionMatrix), projection * modelView);
-    if (GLint l = program.builtin(Builtin::NormalMatrix); l >= 0) {
-      const glm::mat3 normal(glm::transpose(glm::inverse(glm::dmat3(modelView))));
-      glUniformMatrix3fv(l, 1, GL_FALSE, glm::value_ptr(normal));
-    }
-    if (GLint l = program.builtin(Builtin::AttributeMask); l >= 0)
-      glUniform1i(l, int(geometry.attributeMask));
-    // Constant attribute values are context state, not VAO state: set them per draw.
-    if (!(geometry.attributeMask & (1u << L::kNormal)))
-      glVertexAttrib3fv(L::kNormal, glm::value_ptr(geometry.constantNormal));
-    if (!(geometry.attributeMask & (1u << L::kColor)))
-      glVertexAttrib4fv(L::kColor, glm::value_ptr(geometry.constantColor));
-    if (!(geometry.attributeMask & (1u << L::kTexCoord0))) glVertexAttrib2f(L::kTexCoord0, 0, 0);
-    if (!(geometry.attributeMask & (1u << L::kTexCoord1))) glVertexAttrib2f(L::kTexCoord1, 0, 0);
-    if (!(geometry.attributeMask & (1u << L::kTangent))) glVertexAttrib4f(L::kTangent, 1, 0, 0, 1);
+    setItemUniforms(*state.program, v, item.matrix, geometry);
+    setConstantAttributes(geometry);
     glBindVertexArray(geometry.vao);
     for (const DrawCommand& draw : geometry.draws) {
       if (draw.indexed)

@@ -17,6 +17,16 @@ namespace hes::render {
 class ProgramCache;
 class GeometryCache;
 class TextureCache;
+class DeferredPass;
+
+// How meshes are shaded. Forward runs a program's fragment shader for every fragment a triangle
+// covers. Deferred draws the triangles first with a shader that only notes which one covers each
+// pixel, then runs the program's fragment shader once per covered pixel, its inputs interpolated
+// from the vertex outputs captured by transform feedback (a "visibility buffer"): the same
+// picture, and on a software rasteriser, which shades whole 4x4 blocks and so wastes most of
+// them on a small triangle's edges, much less work. Automatic picks deferred on llvmpipe and
+// softpipe, forward elsewhere (a GPU's forward pass is as fast as its visibility buffer).
+enum class Shading { Automatic, Forward, Deferred };
 
 // Where a haptic tip presses into the surface (world coordinates, scene units): shaders that
 // declare the hes_Indent* uniforms dent the surface there as a rigid sphere of `tipRadius`
@@ -39,6 +49,13 @@ struct RenderSettings {
   // GL objects of scene objects not drawn for this many frames are freed (those whose scene
   // object is gone are freed at once).
   std::uint64_t maxIdleFrames = 600;
+  // Deferred shading takes geometry that is an indexed triangle list of at least
+  // deferredMinTriangles triangles, drawn with a program of one vertex and one fragment shader
+  // whose inputs are floats and vectors, into a single-sampled framebuffer with a 24-bit depth
+  // and an 8-bit stencil buffer, with no stencil test of the caller's on and no wireframe (see
+  // DeferredShaderPlan.h). Anything else is drawn forward, in the same view.
+  Shading shading = Shading::Automatic;
+  std::uint64_t deferredMinTriangles = 1000;
 };
 
 // Counted from beginFrame on: a stereo frame sums both eyes' draws and triangles.
@@ -48,6 +65,7 @@ struct FrameStatistics {
   std::size_t programChanges = 0;
   std::size_t textureBinds = 0;
   std::uint64_t triangles = 0;
+  std::size_t deferredItems = 0;  // draw items shaded deferred, summed over the views
 };
 
 // Draws a scene graph with OpenGL 3.3 core into the framebuffer bound in the context current at
@@ -69,7 +87,8 @@ class Renderer {
   // beginFrame walks the scene into the draw list and binds its states' programs and textures;
   // drawView draws that list with a view and projection into a viewport (no clear), as often as
   // asked; endFrame frees GL objects unseen for maxIdleFrames. The caller owns colour masks,
-  // stencil and draw buffers between the calls.
+  // stencil and draw buffers between the calls. A view shaded deferred replaces the viewport's
+  // depth and stencil with its meshes', so it expects them cleared, as every caller here does.
   void beginFrame(const sg::Node& scene);
   void drawView(const glm::dmat4& view, const glm::dmat4& projection, const glm::ivec4& viewport);
   void endFrame();
@@ -91,6 +110,8 @@ class Renderer {
   std::uint64_t geometryUploads() const;
   std::uint64_t textureUploads() const;
   std::string glRenderer() const;
+  // Whether views are shaded deferred, as settings.shading asks and the GL allows.
+  bool shadesDeferred() const;
 
   // Problems met since the last call (a shader that did not compile, an inconsistent geometry),
   // each once.
@@ -103,6 +124,8 @@ class Renderer {
   std::unique_ptr<ProgramCache> programs_;
   std::unique_ptr<GeometryCache> geometries_;
   std::unique_ptr<TextureCache> textures_;
+  std::unique_ptr<DeferredPass> deferred_;  // null where the GL cannot shade deferred
+  bool softwareRasterizer_ = false;
   DrawList list_;
   std::unique_ptr<PreparedFrame> prepared_;
   FrameStatistics stats_;
