@@ -1,5 +1,6 @@
 #include "OsgtStateSetReader.h"
 
+#include <cmath>
 #include <glm/gtc/type_ptr.hpp>
 #include <string>
 #include <system_error>
@@ -411,6 +412,11 @@ std::shared_ptr<const sg::Uniform> OsgtStateSetReader::readUniform() {
   if (elements != 1) return skip("uniform arrays are not supported");
   const std::size_t n = std::size_t(uniformComponents(*kind));
   if (!values || values->size() < n) return skip("it holds fewer values than its type needs");
+  // A float uniform holds floats: a value past their range (or nan) would read as inf here and
+  // could not be written back, since the writer refuses what is not finite.
+  if (*kind != UniformKind::Bool && *kind != UniformKind::Int)
+    for (std::size_t i = 0; i < n; ++i)
+      if (!std::isfinite(float((*values)[i]))) return skip("a value is not a finite float");
   const std::vector<double>& v = *values;
   auto uniform = std::make_shared<sg::Uniform>();
   uniform->name = name;

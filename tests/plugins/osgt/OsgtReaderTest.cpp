@@ -4,6 +4,7 @@
 
 #include "OsgtReader.h"
 #include "OsgtTestText.h"
+#include "OsgtWriter.h"
 #include "hes_test/SceneCompare.h"
 #include "sg/nodes/Camera.h"
 #include "sg/nodes/Geometry.h"
@@ -519,6 +520,34 @@ TEST(OsgtReader, ReadsStateSetsAsOsgconvWritesThem) {
   EXPECT_EQ(s.findUniform("iv"), nullptr);
   EXPECT_TRUE(hasWarning(result, "INT_VEC2", 0));
   EXPECT_TRUE(hasWarning(result, "osg::Material", 0));
+}
+
+// Found by fuzz_osgt: a float uniform's value past a float's range read as inf, which the
+// writer refuses; such a uniform is skipped with a warning, and what was read writes back.
+TEST(OsgtReader, SkipsAFloatUniformPastAFloatsRange) {
+  const std::string text = osgtText(R"(osg::Group {
+  UniqueID 1
+  StateSet TRUE {
+    osg::StateSet {
+      UniqueID 2
+      UniformList 2 {
+        osg::Uniform { UniqueID 3 Name "huge" Type FLOAT_MAT3 NumElements 1
+          Elements TRUE ArrayID 1 FloatArray 9 { 1 0 0 0 1 0 3e300 0 1 } }
+        Value OFF
+        osg::Uniform { UniqueID 4 Name "fine" Type FLOAT NumElements 1
+          Elements TRUE ArrayID 2 FloatArray 1 { 0.5 } }
+        Value OFF
+      }
+    }
+  }
+})");
+  sg::NodeResult result = readOsgtText(text);
+  ASSERT_TRUE(result.ok()) << result.message();
+  EXPECT_TRUE(hasWarning(result, "uniform 'huge' skipped: a value is not a finite float", 0));
+  const sg::StateSet& s = *result.object()->stateSet;
+  EXPECT_EQ(s.findUniform("huge"), nullptr);
+  ASSERT_NE(s.findUniform("fine"), nullptr);
+  EXPECT_TRUE(std::holds_alternative<std::string>(hes::osgt::formatOsgt(*result.object(), {})));
 }
 
 // GL_CULL_FACE and osg::CullFace as OpenSceneGraph 3.6 writes them: the mode switches culling,
