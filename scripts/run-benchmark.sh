@@ -237,6 +237,21 @@ if [[ -x $hes_pipeline && -x $hes_view && -x $gl_baseline ]]; then
       awk '/^load_ms:/ { print $2 }')")
   done
   load_ms=$(median "${loads[@]}")
+  # The stereo ratio frame by frame in turn (hes-stereo-bench: mono and side by side drawn one
+  # after the other in one process), the median of $runs runs of 40 rounds: separate runs
+  # compare two moments of a machine whose speed wanders as much as two modes.
+  stereo_bench=$build_dir/bin/hes-stereo-bench
+  turn_ratio="n/a" turn_ratio_fwd="n/a"
+  if [[ -x $stereo_bench ]]; then
+    ratios=() ratios_fwd=()
+    for ((i = 0; i < runs; i++)); do
+      "$stereo_bench" "$scene" 1280x720 40 >"$work/stereo-bench.txt" 2>/dev/null || true
+      ratios+=("$(awk '/^side_by_side_ratio:/ { print $2 }' "$work/stereo-bench.txt")")
+      ratios_fwd+=("$(awk '/^side_by_side_ratio_forward:/ { print $2 }' "$work/stereo-bench.txt")")
+    done
+    turn_ratio=$(median "${ratios[@]}")
+    turn_ratio_fwd=$(median "${ratios_fwd[@]}")
+  fi
   if [[ -x /usr/bin/time ]]; then
     /usr/bin/time -f "rss_kb %M" -o "$work/view-time.txt" "$hes_view" "$scene" --offscreen \
       1280x720 --frames 30 >/dev/null 2>&1
@@ -251,12 +266,16 @@ if [[ -x $hes_pipeline && -x $hes_view && -x $gl_baseline ]]; then
     "  the same, --shading forward:$fwdsbs_ms" "  the same, --split-eye-aspect:$own_ms"; do
     awk -v n="${row%%:*}" -v t="${row##*:}" 'BEGIN { printf "%-36s %10.2f %8.1f\n", n, t, 1000 / t }'
   done
-  awk -v m="$mono_ms" -v b="$base_ms" -v s="$sbs_ms" -v f="$fwd_ms" 'BEGIN {
+  awk -v m="$mono_ms" -v b="$base_ms" -v s="$sbs_ms" -v f="$fwd_ms" -v t="$turn_ratio" \
+    -v tf="$turn_ratio_fwd" -v fs="$fwdsbs_ms" 'BEGIN {
     r = f / b; q = m / s;
     printf "target: hes-view within 1.15x of hes-gl-baseline (both forward: the scene graph'"'"'s cost): %.2fx, %s\n", r, (r <= 1.15) ? "met" : "NOT met";
     printf "        hes-view as it draws by default against the same: %.2fx\n", m / b;
     printf "target: at least 20 fps mono: %.1f fps, %s\n", 1000 / m, (1000 / m >= 20) ? "met" : "NOT met";
-    printf "target: side-by-side at least 0.8x the mono rate: %.2fx, %s\n", q, (q >= 0.8) ? "met" : "NOT met" }'
+    if (t == "n/a") printf "target: side-by-side at least 0.8x the mono rate: %.2fx, %s\n", q, (q >= 0.8) ? "met" : "NOT met";
+    else {
+      printf "target: side-by-side at least 0.8x the mono rate, frame by frame in turn: %.2fx, %s\n", t, (t >= 0.8) ? "met" : "NOT met";
+      printf "        forward: %.2fx; from the separate runs above: %.2fx (forward %.2fx)\n", tf, q, f / fs } }'
   awk -v l="$load_ms" -v r="$rss" 'BEGIN {
     printf "target: loading under 200 ms: %.1f ms, %s\n", l, (l < 200) ? "met" : "NOT met";
     if (r == "n/a") print "target: resident memory under 300 MB: not measured (no /usr/bin/time)";

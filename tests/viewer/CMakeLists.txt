@@ -16,6 +16,9 @@ pkg_check_modules(EPOXY REQUIRED IMPORTED_TARGET epoxy)
 target_link_libraries(viewer_tests PRIVATE PkgConfig::EPOXY)
 add_executable(hes-gl-baseline baseline/MinimalGlBaseline.cpp)
 target_link_libraries(hes-gl-baseline PRIVATE hes_render sg PkgConfig::EPOXY)
+# Side by side against mono, frame by frame in turn (the issue's stereo ratio).
+add_executable(hes-stereo-bench baseline/StereoRatioBench.cpp)
+target_link_libraries(hes-stereo-bench PRIVATE hes_render sg)
 
 # hes-view's window-independent interaction (manipulator, kiosk): its own target, no GL.
 add_subdirectory(interact)

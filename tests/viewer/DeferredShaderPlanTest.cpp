@@ -81,7 +81,8 @@ TEST(DeferredShaderPlan, ResolveShaderFetchesItsInputsAndKeepsTheRest) {
   for (const char* uniform :
        {hes::render::DeferredUniform::kIds, hes::render::DeferredUniform::kIndices,
         hes::render::DeferredUniform::kVertices, hes::render::DeferredUniform::kStride,
-        hes::render::DeferredUniform::kOrigin, hes::render::DeferredUniform::kSize})
+        hes::render::DeferredUniform::kOrigin, hes::render::DeferredUniform::kSize,
+        hes::render::DeferredUniform::kIdOrigin, hes::render::DeferredUniform::kTriangles})
     EXPECT_NE(r.find(std::string(uniform) + ";"), std::string::npos) << uniform;
 }
 

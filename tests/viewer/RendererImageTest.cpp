@@ -3,9 +3,14 @@
 
 #include <gtest/gtest.h>
 
+#include <epoxy/gl.h>
+
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <glm/gtc/matrix_transform.hpp>
 #include <numbers>
+#include <vector>
 
 #include "ImageMeasures.h"
 #include "OffscreenFixture.h"
@@ -360,6 +365,135 @@ TEST_F(RendererImage, DeferredMeshesHideForwardOnesBehindThemAndNotInFront) {
   EXPECT_GT(hes_test::differentFraction(*alone, *front, 8), 0.02);
   EXPECT_GT(ImageMeasures::of(*front, kBlack).meanColor.r,
             1.05 * ImageMeasures::of(*front, kBlack).meanColor.g);
+}
+
+// A framebuffer whose depth and stencil are a texture, not a renderbuffer: deferred shading
+// cannot draw its triangles into that depth (DeferredPass.h), so it copies its own in.
+class DepthTextureTarget {
+ public:
+  explicit DepthTextureTarget(int size) : size_(size) {
+    glGenTextures(2, textures_);
+    glBindTexture(GL_TEXTURE_2D, textures_[0]);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, size, size, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
+    glBindTexture(GL_TEXTURE_2D, textures_[1]);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_DEPTH24_STENCIL8, size, size, 0, GL_DEPTH_STENCIL,
+                 GL_UNSIGNED_INT_24_8, nullptr);
+    glBindTexture(GL_TEXTURE_2D, 0);
+    glGenFramebuffers(1, &framebuffer_);
+    glBindFramebuffer(GL_FRAMEBUFFER, framebuffer_);
+    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, textures_[0], 0);
+    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_TEXTURE_2D, textures_[1],
+                           0);
+    complete_ = glCheckFramebufferStatus(GL_FRAMEBUFFER) == GL_FRAMEBUFFER_COMPLETE;
+  }
+  ~DepthTextureTarget() {
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    glDeleteFramebuffers(1, &framebuffer_);
+    glDeleteTextures(2, textures_);
+  }
+  bool complete() const { return complete_; }
+  sg::ref_ptr<sg::Image> render(hes::render::Renderer& renderer, const sg::Node& scene,
+                                const hes::render::ViewCamera& camera) {
+    glBindFramebuffer(GL_FRAMEBUFFER, framebuffer_);
+    renderer.render(scene, camera, glm::ivec4(0, 0, size_, size_));
+    renderer.finish();
+    auto image = sg::Image::create(size_, size_, 3, sg::PixelType::UInt8);
+    std::vector<std::uint8_t> rows(image->data.size());
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    glReadPixels(0, 0, size_, size_, GL_RGB, GL_UNSIGNED_BYTE, rows.data());
+    const std::size_t row = image->rowBytes();  // GL reads bottom-up, an sg::Image from the top
+    for (int y = 0; y < size_; ++y)
+      std::copy_n(rows.data() + std::size_t(size_ - 1 - y) * row, row,
+                  image->data.data() + std::size_t(y) * row);
+    return image;
+  }
+
+ private:
+  int size_;
+  GLuint framebuffer_ = 0;
+  GLuint textures_[2] = {0, 0};
+  bool complete_ = false;
+};
+
+// The stencil of the framebuffer bound, over a square of `size`, all 0.
+bool stencilIsClear(int size) {
+  std::vector<std::uint8_t> stencil(std::size_t(size) * std::size_t(size), 0xff);
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glReadPixels(0, 0, size, size, GL_STENCIL_INDEX, GL_UNSIGNED_BYTE, stencil.data());
+  return std::all_of(stencil.begin(), stencil.end(), [](std::uint8_t s) { return s == 0; });
+}
+
+// Both ways the triangles' depth reaches the target (drawn into it, or copied into a
+// framebuffer whose depth is a texture) give the forward picture, hide the forward meshes
+// behind the deferred one, and leave the stencil as they found it, 0.
+TEST_F(RendererImage, DeferredShadingDrawsIntoTheTargetsDepthOrCopiesIt) {
+  auto root = sg::Group::create();
+  auto big = hes_test::makeSphere(1.0, 96, 48);  // deferred
+  root->addChild(big);
+  for (double y : {-1.5, 1.5}) {  // in front of the big sphere, and behind it
+    auto moved = sg::Transform::create();
+    moved->matrix = glm::translate(glm::dmat4(1.0), glm::dvec3(0.4, y, 0.0));
+    auto small = hes_test::makeSphere(0.3, 12, 6);  // forward
+    small->colors = {glm::vec4(1, 0, 0, 1)};
+    small->colorBinding = sg::Binding::Overall;
+    small->dirty();
+    moved->addChild(small);
+    root->addChild(moved);
+  }
+  const auto camera = homeCamera(*big);
+  renderer->settings.shading = hes::render::Shading::Forward;
+  auto forward = render(*root, camera);
+  renderer->settings.shading = hes::render::Shading::Deferred;
+  auto direct = render(*root, camera);
+  EXPECT_EQ(renderer->lastFrame().deferredItems, 1u);
+  EXPECT_TRUE(stencilIsClear(kSize));
+  DepthTextureTarget textureTarget(kSize);
+  ASSERT_TRUE(textureTarget.complete());
+  auto copied = textureTarget.render(*renderer, *root, camera);
+  EXPECT_EQ(renderer->lastFrame().deferredItems, 1u);
+  EXPECT_TRUE(stencilIsClear(kSize));
+  keep(*copied, "deferred_depth_copied");
+  for (const auto* image : {direct.get(), copied.get()}) {
+    EXPECT_LT(hes_test::differentFraction(*forward, *image, 8), 0.01);
+    EXPECT_NEAR(ImageMeasures::of(*image, kBlack).coverage,
+                ImageMeasures::of(*forward, kBlack).coverage, 0.002);
+  }
+  EXPECT_TRUE(renderer->takeWarnings().empty());
+}
+
+// Drawn into the target's depth, the triangles are tested against what the viewport already
+// holds: a view drawn over an earlier one without a clear leaves the nearer earlier surface.
+TEST_F(RendererImage, DeferredViewsRespectTheDepthTheyFind) {
+  auto big = hes_test::makeSphere(1.0, 96, 48);
+  auto near = sg::Transform::create();
+  near->matrix = glm::translate(glm::dmat4(1.0), glm::dvec3(0.0, -1.6, 0.0));
+  auto small = hes_test::makeSphere(0.3, 12, 6);
+  small->colors = {glm::vec4(1, 0, 0, 1)};
+  small->colorBinding = sg::Binding::Overall;
+  small->dirty();
+  near->addChild(small);
+  auto both = sg::Group::create();
+  both->addChild(big);
+  both->addChild(near);
+  const auto camera = homeCamera(*big);
+  const glm::ivec4 viewport(0, 0, kSize, kSize);
+  const auto draw = [&](const sg::Node& scene) {
+    renderer->beginFrame(scene);
+    renderer->drawView(camera.viewMatrix, camera.projectionMatrix(1.0), viewport);
+    renderer->endFrame();
+  };
+  renderer->settings.shading = hes::render::Shading::Forward;
+  auto together = render(*both, camera);
+  renderer->settings.shading = hes::render::Shading::Deferred;
+  target->bind();
+  hes::render::Renderer::clear(viewport, camera.clearColor);
+  draw(*near);  // forward: too few triangles
+  draw(*big);   // deferred, behind the small sphere where they overlap
+  renderer->finish();
+  auto layered = target->readImage();
+  EXPECT_EQ(renderer->lastFrame().deferredItems, 1u);
+  EXPECT_TRUE(stencilIsClear(kSize));
+  EXPECT_LT(hes_test::differentFraction(*together, *layered, 8), 0.01);
 }
 
 TEST_F(RendererImage, WhatDeferredShadingLeavesToTheForwardPass) {

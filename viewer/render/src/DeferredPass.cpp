@@ -42,9 +42,11 @@ DeferredPass::~DeferredPass() {
     if (c.buffer) glDeleteBuffers(1, &c.buffer);
     if (c.vao) glDeleteVertexArrays(1, &c.vao);
   }
-  if (framebuffer_) glDeleteFramebuffers(1, &framebuffer_);
-  if (idTexture_) glDeleteTextures(1, &idTexture_);
-  if (depthStencil_) glDeleteRenderbuffers(1, &depthStencil_);
+  for (Ids* ids : {&own_, &directIds_}) {
+    if (ids->framebuffer) glDeleteFramebuffers(1, &ids->framebuffer);
+    if (ids->texture) glDeleteTextures(1, &ids->texture);
+  }
+  if (own_.depthStencil) glDeleteRenderbuffers(1, &own_.depthStencil);  // the target owns the other
   if (idProgram_) glDeleteProgram(idProgram_);
   if (emptyVao_) glDeleteVertexArrays(1, &emptyVao_);
 }
@@ -72,20 +74,20 @@ bool DeferredPass::initialize() {
   glGetProgramiv(idProgram_, GL_LINK_STATUS, &ok);
   if (ok != GL_TRUE) return false;
   triangleBase_ = glGetUniformLocation(idProgram_, "hes_TriangleBase");
-  glGenFramebuffers(1, &framebuffer_);
+  glGenFramebuffers(1, &own_.framebuffer);
+  glGenFramebuffers(1, &directIds_.framebuffer);
   glGenVertexArrays(1, &emptyVao_);
   return true;
 }
 
-bool DeferredPass::targetFits() {
+bool DeferredPass::beginView() {
   if (glIsEnabled(GL_STENCIL_TEST)) return false;  // the caller's (interlaced stereo)
   GLint samples = 0;
   glGetIntegerv(GL_SAMPLES, &samples);
   if (samples != 0) return false;
-  GLint target = 0;
-  glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &target);
-  const GLenum depth = target == 0 ? GL_DEPTH : GL_DEPTH_ATTACHMENT;
-  const GLenum stencil = target == 0 ? GL_STENCIL : GL_STENCIL_ATTACHMENT;
+  glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &target_);
+  const GLenum depth = target_ == 0 ? GL_DEPTH : GL_DEPTH_ATTACHMENT;
+  const GLenum stencil = target_ == 0 ? GL_STENCIL : GL_STENCIL_ATTACHMENT;
   GLint depthBits = 0, stencilBits = 0, depthType = 0;
   glGetFramebufferAttachmentParameteriv(GL_DRAW_FRAMEBUFFER, depth,
                                         GL_FRAMEBUFFER_ATTACHMENT_OBJECT_TYPE, &depthType);
@@ -94,39 +96,84 @@ bool DeferredPass::targetFits() {
                                         GL_FRAMEBUFFER_ATTACHMENT_DEPTH_SIZE, &depthBits);
   glGetFramebufferAttachmentParameteriv(GL_DRAW_FRAMEBUFFER, stencil,
                                         GL_FRAMEBUFFER_ATTACHMENT_STENCIL_SIZE, &stencilBits);
+  if (stencilBits != 8) return false;
+  direct_ = attachTarget();
   // glBlitFramebuffer copies depth and stencil only between identical formats.
-  return depthBits == 24 && stencilBits == 8;
+  return direct_ || depthBits == 24;
 }
 
-void DeferredPass::resize(int width, int height) {
-  if (width == width_ && height == height_) return;
-  width_ = width;
-  height_ = height;
-  if (!idTexture_) glGenTextures(1, &idTexture_);
-  glActiveTexture(GL_TEXTURE0 + GLenum(firstUnit_));
-  glBindTexture(GL_TEXTURE_2D, idTexture_);
+void DeferredPass::sizeIdTexture(Ids& ids, int width, int height) {
+  if (width == ids.width && height == ids.height && ids.texture) return;
+  ids.width = width;
+  ids.height = height;
+  if (!ids.texture) glGenTextures(1, &ids.texture);
+  glBindTexture(GL_TEXTURE_2D, ids.texture);
   glTexImage2D(GL_TEXTURE_2D, 0, GL_R32UI, width, height, 0, GL_RED_INTEGER, GL_UNSIGNED_INT,
                nullptr);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
   glBindTexture(GL_TEXTURE_2D, 0);
-  if (!depthStencil_) glGenRenderbuffers(1, &depthStencil_);
-  glBindRenderbuffer(GL_RENDERBUFFER, depthStencil_);
-  glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH24_STENCIL8, width, height);
-  glBindRenderbuffer(GL_RENDERBUFFER, 0);
-  glBindFramebuffer(GL_FRAMEBUFFER, framebuffer_);
-  glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, idTexture_, 0);
-  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER,
-                            depthStencil_);
+  glBindFramebuffer(GL_FRAMEBUFFER, ids.framebuffer);
+  glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, ids.texture, 0);
 }
 
-void DeferredPass::capture(std::size_t slot, const GlGeometry& geometry, int stride) {
-  if (turn_.size() <= slot) {
-    turn_.resize(slot + 1, 0);
-    captures_.resize((slot + 1) * kRing);
+void DeferredPass::resizeOwn(int width, int height) {
+  if (width == own_.width && height == own_.height && own_.texture) return;
+  glActiveTexture(GL_TEXTURE0 + GLenum(firstUnit_));
+  sizeIdTexture(own_, width, height);
+  if (!own_.depthStencil) glGenRenderbuffers(1, &own_.depthStencil);
+  glBindRenderbuffer(GL_RENDERBUFFER, own_.depthStencil);
+  glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH24_STENCIL8, width, height);
+  glBindRenderbuffer(GL_RENDERBUFFER, 0);
+  glBindFramebuffer(GL_FRAMEBUFFER, own_.framebuffer);
+  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER,
+                            own_.depthStencil);
+  glBindFramebuffer(GL_FRAMEBUFFER, GLuint(target_));
+}
+
+bool DeferredPass::attachTarget() {
+  if (target_ == 0) return false;  // a window's depth belongs to no framebuffer object
+  GLint depthType = 0, depthName = 0, stencilType = 0, stencilName = 0;
+  const auto attachment = [](GLenum point, GLint& type, GLint& name) {
+    glGetFramebufferAttachmentParameteriv(GL_DRAW_FRAMEBUFFER, point,
+                                          GL_FRAMEBUFFER_ATTACHMENT_OBJECT_TYPE, &type);
+    glGetFramebufferAttachmentParameteriv(GL_DRAW_FRAMEBUFFER, point,
+                                          GL_FRAMEBUFFER_ATTACHMENT_OBJECT_NAME, &name);
+  };
+  attachment(GL_DEPTH_ATTACHMENT, depthType, depthName);
+  attachment(GL_STENCIL_ATTACHMENT, stencilType, stencilName);
+  if (depthType != GL_RENDERBUFFER || stencilType != GL_RENDERBUFFER || depthName != stencilName)
+    return false;
+  GLint width = 0, height = 0;
+  glBindRenderbuffer(GL_RENDERBUFFER, GLuint(depthName));
+  glGetRenderbufferParameteriv(GL_RENDERBUFFER, GL_RENDERBUFFER_WIDTH, &width);
+  glGetRenderbufferParameteriv(GL_RENDERBUFFER, GL_RENDERBUFFER_HEIGHT, &height);
+  glBindRenderbuffer(GL_RENDERBUFFER, 0);
+  if (width <= 0 || height <= 0) return false;
+  const bool changed = directIds_.depthStencil != GLuint(depthName) || width != directIds_.width ||
+                       height != directIds_.height;
+  if (!changed) return true;
+  glActiveTexture(GL_TEXTURE0 + GLenum(firstUnit_));
+  sizeIdTexture(directIds_, width, height);
+  glBindFramebuffer(GL_FRAMEBUFFER, directIds_.framebuffer);
+  // The renderbuffer's name is looked up when attached: attached again whenever the target's
+  // changed, in case the name was freed and given to a new one.
+  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER,
+                            GLuint(depthName));
+  directIds_.depthStencil = GLuint(depthName);
+  const bool complete = glCheckFramebufferStatus(GL_FRAMEBUFFER) == GL_FRAMEBUFFER_COMPLETE;
+  glBindFramebuffer(GL_FRAMEBUFFER, GLuint(target_));
+  if (!complete) directIds_.depthStencil = 0;
+  return complete;
+}
+
+void DeferredPass::capture(std::size_t capture, const GlGeometry& geometry, int stride) {
+  if (turn_.size() <= capture) {
+    turn_.resize(capture + 1, 0);
+    captures_.resize((capture + 1) * kRing);
   }
-  turn_[slot] = (turn_[slot] + 1) % kRing;
-  Capture& c = current(slot);
+  turn_[capture] = (turn_[capture] + 1) % kRing;
+  Capture& c = current(capture);
   if (c.readers) {
     glClientWaitSync(c.readers, GL_SYNC_FLUSH_COMMANDS_BIT, GLuint64(1000000000));
     glDeleteSync(c.readers);
@@ -158,6 +205,7 @@ void DeferredPass::capture(std::size_t slot, const GlGeometry& geometry, int str
   glBindVertexArray(0);
   glBindBuffer(GL_ARRAY_BUFFER, 0);
   c.stride = stride;
+  c.triangles = geometry.triangles;
   if (c.indexBuffer != geometry.indexBuffer || !c.indexTexture) {
     if (!c.indexTexture) glGenTextures(1, &c.indexTexture);
     glBindTexture(GL_TEXTURE_BUFFER, c.indexTexture);
@@ -170,19 +218,22 @@ void DeferredPass::capture(std::size_t slot, const GlGeometry& geometry, int str
   glBindTexture(GL_TEXTURE_BUFFER, 0);
 }
 
-void DeferredPass::drawTriangles(const std::vector<Slot>& slots, const glm::ivec4& viewport) {
-  glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &target_);
-  resize(viewport.z, viewport.w);
-  glBindFramebuffer(GL_FRAMEBUFFER, framebuffer_);
-  glViewport(0, 0, viewport.z, viewport.w);
+void DeferredPass::drawTriangles(const std::vector<Slot>& slots, std::size_t firstCapture,
+                                 const glm::ivec4& viewport) {
+  glStencilMask(0xff);
+  glDepthMask(GL_TRUE);
+  if (direct_) {
+    glBindFramebuffer(GL_FRAMEBUFFER, directIds_.framebuffer);
+    // No clear: the depth is the target's, and ids are read only where the stencil has a slot.
+  } else {
+    resizeOwn(viewport.z, viewport.w);
+    glBindFramebuffer(GL_FRAMEBUFFER, own_.framebuffer);
+    glViewport(0, 0, viewport.z, viewport.w);
+    glClearBufferfi(GL_DEPTH_STENCIL, 0, 1.0f, 0);
+  }
   GLboolean mask[4];
   glGetBooleanv(GL_COLOR_WRITEMASK, mask);
   glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);  // the id, whatever eye an anaglyph draws
-  glDepthMask(GL_TRUE);
-  glStencilMask(0xff);
-  const GLuint noTriangle[4] = {0, 0, 0, 0};
-  glClearBufferuiv(GL_COLOR, 0, noTriangle);
-  glClearBufferfi(GL_DEPTH_STENCIL, 0, 1.0f, 0);
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LESS);
   glEnable(GL_STENCIL_TEST);
@@ -192,7 +243,7 @@ void DeferredPass::drawTriangles(const std::vector<Slot>& slots, const glm::ivec
     const GlGeometry& g = *slots[slot].geometry;
     applyFaceCulling(slots[slot].culling);
     glStencilFunc(GL_ALWAYS, GLint(slot + 1), 0xff);
-    glBindVertexArray(current(slot).vao);
+    glBindVertexArray(current(firstCapture + slot).vao);
     for (const DrawCommand& draw : g.draws) {
       glUniform1ui(triangleBase_, GLuint(draw.byteOffset / sizeof(std::uint32_t) / 3));
       glDrawElements(GL_TRIANGLES, draw.count, GL_UNSIGNED_INT,
@@ -204,21 +255,37 @@ void DeferredPass::drawTriangles(const std::vector<Slot>& slots, const glm::ivec
   glColorMask(mask[0], mask[1], mask[2], mask[3]);
 }
 
-void DeferredPass::copyDepthTo(const glm::ivec4& viewport, bool stencil) {
-  glBindFramebuffer(GL_READ_FRAMEBUFFER, framebuffer_);
-  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, GLuint(target_));
-  glBlitFramebuffer(0, 0, viewport.z, viewport.w, viewport.x, viewport.y, viewport.x + viewport.z,
-                    viewport.y + viewport.w,
-                    GL_DEPTH_BUFFER_BIT | (stencil ? GL_STENCIL_BUFFER_BIT : 0u), GL_NEAREST);
+void DeferredPass::beginResolve(const glm::ivec4& viewport, std::size_t slots) {
+  // Copying one mesh's depth is enough: the resolve then passes where the depth is nearer
+  // than its triangle at the far plane (llvmpipe copies stencil through a shader, ~5 ms).
+  const bool bySlot = direct_ || slots > 1;
+  if (!direct_) {
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, own_.framebuffer);
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, GLuint(target_));
+    glBlitFramebuffer(0, 0, viewport.z, viewport.w, viewport.x, viewport.y, viewport.x + viewport.z,
+                      viewport.y + viewport.w,
+                      GL_DEPTH_BUFFER_BIT | (bySlot ? GL_STENCIL_BUFFER_BIT : 0u), GL_NEAREST);
+  }
   glBindFramebuffer(GL_FRAMEBUFFER, GLuint(target_));
   glViewport(viewport.x, viewport.y, viewport.z, viewport.w);
+  glDepthMask(GL_FALSE);
+  if (bySlot) {
+    glDisable(GL_DEPTH_TEST);
+    glEnable(GL_STENCIL_TEST);
+    glStencilMask(0xff);
+    glStencilOp(GL_KEEP, GL_KEEP, GL_ZERO);  // each pixel shaded once, the stencil left 0
+  } else {
+    glDisable(GL_STENCIL_TEST);  // the triangle pass's: the target's stencil holds no slots
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_GREATER);
+  }
 }
 
-void DeferredPass::bindForResolve(std::size_t slot, const GlProgram& resolve,
+void DeferredPass::bindForResolve(std::size_t capture, std::size_t slot, const GlProgram& resolve,
                                   const glm::ivec4& viewport) {
-  const Capture& c = current(slot);
+  const Capture& c = current(capture);
   glActiveTexture(GL_TEXTURE0 + GLenum(firstUnit_));
-  glBindTexture(GL_TEXTURE_2D, idTexture_);
+  glBindTexture(GL_TEXTURE_2D, direct_ ? directIds_.texture : own_.texture);
   glBindSampler(GLuint(firstUnit_), 0);
   glActiveTexture(GL_TEXTURE0 + GLenum(firstUnit_ + 1));
   glBindTexture(GL_TEXTURE_BUFFER, c.texture);
@@ -234,20 +301,30 @@ void DeferredPass::bindForResolve(std::size_t slot, const GlProgram& resolve,
   glUniform1i(location(DeferredUniform::kStride), c.stride);
   glUniform2i(location(DeferredUniform::kOrigin), viewport.x, viewport.y);
   glUniform2f(location(DeferredUniform::kSize), float(viewport.z), float(viewport.w));
+  glUniform2i(location(DeferredUniform::kIdOrigin), direct_ ? 0 : viewport.x,
+              direct_ ? 0 : viewport.y);
+  glUniform1ui(location(DeferredUniform::kTriangles), GLuint(c.triangles));
+  glStencilFunc(GL_EQUAL, GLint(slot + 1), 0xff);
 }
 
-void DeferredPass::resolved(std::size_t slot) {
-  Capture& c = current(slot);
+void DeferredPass::resolved(std::size_t capture) {
+  Capture& c = current(capture);
   if (c.readers) glDeleteSync(c.readers);
   c.readers = glFenceSync(GL_SYNC_GPU_COMMANDS_COMPLETE, 0);
 }
 
-void DeferredPass::unbindResolve() {
+void DeferredPass::endResolve() {
   for (int i = 0; i < 3; ++i) {
     glActiveTexture(GL_TEXTURE0 + GLenum(firstUnit_ + i));
     glBindTexture(i == 0 ? GL_TEXTURE_2D : GL_TEXTURE_BUFFER, 0);
   }
   glActiveTexture(GL_TEXTURE0);
+  glDisable(GL_STENCIL_TEST);
+  glStencilFunc(GL_ALWAYS, 0, 0xff);
+  glStencilOp(GL_KEEP, GL_KEEP, GL_KEEP);
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_LESS);
+  glDepthMask(GL_TRUE);
 }
 
 }  // namespace hes::render

@@ -88,6 +88,8 @@ uniform samplerBuffer hes_DeferredVertices;
 uniform int hes_DeferredStride;
 uniform ivec2 hes_DeferredOrigin;
 uniform vec2 hes_DeferredViewport;
+uniform ivec2 hes_DeferredIdOrigin;
+uniform uint hes_DeferredTriangles;
 bool hes_FrontFacing = true;
 )";
 
@@ -201,12 +203,13 @@ std::optional<DeferredShaderPlan> planDeferredShading(std::string_view vertexSou
   // The prologue's work: the pixel's triangle, its three captured vertices, and the inputs
   // interpolated there. Barycentrics come from the clip coordinates in homogeneous 2D (Olano
   // and Greer), right for vertices behind the eye too; the helper pixels of a 2x2 quad that lie
-  // off the model read triangle 0, so that derivatives stay finite.
+  // off the model read triangle 0 (their id is none, another mesh's or a stale one), so that
+  // derivatives stay finite.
   std::string fetch = R"(
 void hes_fetchInputs() {
-  ivec2 hes_pixel = ivec2(gl_FragCoord.xy) - hes_DeferredOrigin;
+  ivec2 hes_pixel = ivec2(gl_FragCoord.xy) - hes_DeferredIdOrigin;
   uint hes_id = texelFetch(hes_DeferredIds, hes_pixel, 0).r;
-  int hes_t = hes_id == 0u ? 0 : int(hes_id - 1u) * 3;
+  int hes_t = hes_id == 0u || hes_id > hes_DeferredTriangles ? 0 : int(hes_id - 1u) * 3;
   int hes_v0 = int(texelFetch(hes_DeferredIndices, hes_t).r) * hes_DeferredStride;
   int hes_v1 = int(texelFetch(hes_DeferredIndices, hes_t + 1).r) * hes_DeferredStride;
   int hes_v2 = int(texelFetch(hes_DeferredIndices, hes_t + 2).r) * hes_DeferredStride;

@@ -147,14 +147,18 @@ void Renderer::render(const sg::Node& scene, const ViewCamera& camera, const glm
 
 void Renderer::clear(const glm::ivec4& viewport, const glm::vec4& color, bool clearColor,
                      bool clearDepth) {
-  const GLbitfield mask =
-      (clearColor ? GL_COLOR_BUFFER_BIT : 0u) | (clearDepth ? GL_DEPTH_BUFFER_BIT : 0u);
+  // Stencil with depth: deferred shading expects it 0, and a packed depth-stencil buffer clears
+  // fastest whole.
+  const GLbitfield mask = (clearColor ? GL_COLOR_BUFFER_BIT : 0u) |
+                          (clearDepth ? GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT : 0u);
   if (mask == 0) return;
   // glClear ignores the viewport: the scissor keeps a half's clear out of the other half.
   glEnable(GL_SCISSOR_TEST);
   glScissor(viewport.x, viewport.y, viewport.z, viewport.w);
   glClearColor(color.r, color.g, color.b, color.a);
   glDepthMask(GL_TRUE);
+  glStencilMask(0xff);
+  glClearStencil(0);
   glClear(mask);
   glDisable(GL_SCISSOR_TEST);
 }
@@ -271,23 +275,153 @@ bool Renderer::shadesDeferred() const {
 
 void Renderer::drawView(const glm::dmat4& view, const glm::dmat4& projection,
                         const glm::ivec4& viewport) {
-  if (!prepared_) return;  // no beginFrame yet
-  const std::vector<PreparedState>& prepared = prepared_->states;
-  glViewport(viewport.x, viewport.y, viewport.z, viewport.w);
+  drawViews({View{view, projection, viewport}});
+}
+
+namespace {
+
+bool overlap(const glm::ivec4& a, const glm::ivec4& b) {
+  return a.x < b.x + b.z && b.x < a.x + a.z && a.y < b.y + b.w && b.y < a.y + a.w;
+}
+
+ViewUniforms uniformsOf(const Renderer::View& view, const DrawList& list) {
+  return {view.view, view.projection, view.viewport,
+          glm::vec3(list.bound.valid() ? list.bound.center() : glm::dvec3(0.0)),
+          float(list.bound.radius())};
+}
+
+}  // namespace
+
+void Renderer::drawViews(const std::vector<View>& views) {
+  if (!prepared_ || views.empty()) return;  // no beginFrame yet
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LESS);
   glDepthMask(GL_TRUE);
-  sg::FaceCulling currentCulling = sg::FaceCulling::Off;
   glDisable(GL_CULL_FACE);
   glPolygonMode(GL_FRONT_AND_BACK, settings.wireframe ? GL_LINE : GL_FILL);
+  std::vector<bool> deferred(list_.items.size(), false);
+  if (shadesDeferred() && !settings.wireframe && deferred_->beginView()) {
+    // The copy path's id texture and depth are one view's size: one view at a time.
+    bool shared = views.size() == 1 ||
+                  (views.size() <= DeferredPass::kMaxViews && deferred_->drawsIntoTarget());
+    for (std::size_t i = 0; i < views.size(); ++i)
+      for (std::size_t j = 0; j < i; ++j)
+        shared = shared && !overlap(views[i].viewport, views[j].viewport);
+    if (shared) {
+      drawDeferred(views, deferred);
+    } else {
+      for (const View& view : views) {  // each view's passes in turn, then its forward draws
+        std::vector<bool> own(list_.items.size(), false);
+        drawDeferred({view}, own);
+        drawForward(view, own);
+      }
+      return;
+    }
+  }
+  for (const View& view : views)
+    drawForward(view, deferred);
+}
 
-  const ViewUniforms v{view, projection, viewport,
-                       glm::vec3(list_.bound.valid() ? list_.bound.center() : glm::dvec3(0.0)),
-                       float(list_.bound.radius())};
+void Renderer::drawDeferred(const std::vector<View>& views, std::vector<bool>& deferred) {
+  const std::vector<PreparedState>& prepared = prepared_->states;
+  // Large triangle meshes whose program has a resolve pass are captured, drawn as triangles
+  // and shaded here; the forward pass draws everything else after them, against their depth.
+  std::vector<DeferredPass::Slot> slots;
+  std::vector<std::size_t> slotItems;
+  for (std::size_t index : prepared_->order) {
+    const DrawItem& item = list_.items[index];
+    const PreparedState& state = prepared[item.state];
+    if (!state.program->resolve || slots.size() == DeferredPass::kMaxItems) continue;
+    const GlGeometry& geometry = geometries_->get(*item.geometry, frame_);
+    if (!geometry.drawable || !geometry.triangleList ||
+        geometry.triangles < settings.deferredMinTriangles)
+      continue;
+    slots.push_back({&geometry, state.faceCulling});
+    slotItems.push_back(index);
+    deferred[index] = true;
+  }
+  if (slots.empty()) return;
+  const std::size_t n = slots.size();
 
+  // 1. Each view's vertex outputs and triangles, the views in turn: a software rasteriser can
+  // start on one view's triangles while this thread captures the next's.
+  for (std::size_t v = 0; v < views.size(); ++v) {
+    const ViewUniforms u = uniformsOf(views[v], list_);
+    glViewport(u.viewport.x, u.viewport.y, u.viewport.z, u.viewport.w);
+    GLuint currentProgram = 0;
+    for (std::size_t slot = 0; slot < n; ++slot) {
+      const DrawItem& item = list_.items[slotItems[slot]];
+      const PreparedState& state = prepared[item.state];
+      const GlProgram& program = *state.program;
+      if (program.id != currentProgram) {
+        glUseProgram(program.id);
+        currentProgram = program.id;
+        ++stats_.programChanges;
+        setViewUniforms(program, u, settings);
+      }
+      bindTextures(state.textures, stats_);  // a vertex shader may sample them too
+      if (GLint l = program.builtin(Builtin::TextureMask); l >= 0)
+        glUniform1i(l, state.textureMask);
+      for (const BoundUniform& bound : state.uniforms)
+        setUniform(bound.location, bound.uniform->value);
+      setItemUniforms(program, u, item.matrix, *slots[slot].geometry);
+      setConstantAttributes(*slots[slot].geometry);
+      deferred_->capture(v * n + slot, *slots[slot].geometry, program.captureStride);
+      ++stats_.deferredItems;
+      stats_.drawCalls += slots[slot].geometry->draws.size();
+      stats_.triangles += slots[slot].geometry->triangles;
+    }
+    deferred_->drawTriangles(slots, v * n, u.viewport);
+    if (v + 1 < views.size()) glFlush();
+  }
+  // 2. Every view's shading.
+  for (std::size_t v = 0; v < views.size(); ++v) {
+    const ViewUniforms u = uniformsOf(views[v], list_);
+    deferred_->beginResolve(u.viewport, n);
+    glBindVertexArray(deferred_->emptyVertexArray());
+    GLuint currentProgram = 0;
+    for (std::size_t slot = 0; slot < n; ++slot) {
+      const DrawItem& item = list_.items[slotItems[slot]];
+      const PreparedState& state = prepared[item.state];
+      const GlProgram& resolve = *state.program->resolve;
+      if (resolve.id != currentProgram) {
+        glUseProgram(resolve.id);
+        currentProgram = resolve.id;
+        ++stats_.programChanges;
+        setViewUniforms(resolve, u, settings);
+      }
+      setItemUniforms(resolve, u, item.matrix, *slots[slot].geometry);
+      bindTextures(state.textures, stats_);
+      if (GLint l = resolve.builtin(Builtin::TextureMask); l >= 0)
+        glUniform1i(l, state.textureMask);
+      for (const BoundUniform& bound : state.uniforms) {
+        auto found = resolve.uniforms.find(bound.uniform->name);
+        if (found != resolve.uniforms.end() && compatible(found->second.type, bound.uniform->value))
+          setUniform(found->second.location, bound.uniform->value);
+      }
+      deferred_->bindForResolve(v * n + slot, slot, resolve, u.viewport);
+      glDrawArrays(GL_TRIANGLES, 0, 3);
+      deferred_->resolved(v * n + slot);
+      ++stats_.drawCalls;
+    }
+    deferred_->endResolve();
+  }
+  glBindVertexArray(0);
+  glUseProgram(0);
+}
+
+void Renderer::drawForward(const View& view, const std::vector<bool>& deferred) {
+  const std::vector<PreparedState>& prepared = prepared_->states;
+  const ViewUniforms v = uniformsOf(view, list_);
+  glViewport(v.viewport.x, v.viewport.y, v.viewport.z, v.viewport.w);
+  sg::FaceCulling currentCulling = sg::FaceCulling::Off;
+  glDisable(GL_CULL_FACE);
   GLuint currentProgram = 0;
   std::size_t currentState = std::size_t(-1);
-  const auto bind = [&](const DrawItem& item, const PreparedState& state) {
+  for (std::size_t index : prepared_->order) {
+    if (deferred[index]) continue;
+    const DrawItem& item = list_.items[index];
+    const PreparedState& state = prepared[item.state];
     const GlProgram& program = *state.program;
     if (program.id != currentProgram) {
       glUseProgram(program.id);
@@ -308,96 +442,9 @@ void Renderer::drawView(const glm::dmat4& view, const glm::dmat4& projection,
       for (const BoundUniform& u : state.uniforms)
         setUniform(u.location, u.uniform->value);
     }
-  };
-
-  // Large triangle meshes whose program has a resolve pass are captured here and shaded after
-  // a triangle pass; everything else is drawn forward after them, against their depth.
-  std::vector<bool> deferred(list_.items.size(), false);
-  if (shadesDeferred() && !settings.wireframe && DeferredPass::targetFits()) {
-    std::vector<DeferredPass::Slot> slots;
-    std::vector<std::size_t> slotItems;
-    for (std::size_t index : prepared_->order) {
-      const DrawItem& item = list_.items[index];
-      const PreparedState& state = prepared[item.state];
-      if (!state.program->resolve || slots.size() == DeferredPass::kMaxItems) continue;
-      const GlGeometry& geometry = geometries_->get(*item.geometry, frame_);
-      if (!geometry.drawable || !geometry.triangleList ||
-          geometry.triangles < settings.deferredMinTriangles)
-        continue;
-      bind(item, state);
-      setItemUniforms(*state.program, v, item.matrix, geometry);
-      setConstantAttributes(geometry);
-      deferred_->capture(slots.size(), geometry, state.program->captureStride);
-      slots.push_back({&geometry, state.faceCulling});
-      slotItems.push_back(index);
-      deferred[index] = true;
-      ++stats_.deferredItems;
-      stats_.drawCalls += geometry.draws.size();
-      stats_.triangles += geometry.triangles;
-    }
-    if (!slots.empty()) {
-      deferred_->drawTriangles(slots, viewport);
-      // One mesh (the liver): the depth alone says where it is. Several: the stencil says which.
-      const bool bySlot = slots.size() > 1;
-      deferred_->copyDepthTo(viewport, bySlot);
-      currentProgram = 0;
-      currentCulling = sg::FaceCulling::Off;
-      glDepthMask(GL_FALSE);
-      if (bySlot) {
-        glDisable(GL_DEPTH_TEST);
-        glEnable(GL_STENCIL_TEST);
-        glStencilMask(0);
-        glStencilOp(GL_KEEP, GL_KEEP, GL_KEEP);
-      } else {
-        glEnable(GL_DEPTH_TEST);
-        glDepthFunc(GL_GREATER);
-      }
-      glBindVertexArray(deferred_->emptyVertexArray());
-      for (std::size_t slot = 0; slot < slots.size(); ++slot) {
-        const DrawItem& item = list_.items[slotItems[slot]];
-        const PreparedState& state = prepared[item.state];
-        const GlProgram& resolve = *state.program->resolve;
-        if (resolve.id != currentProgram) {
-          glUseProgram(resolve.id);
-          currentProgram = resolve.id;
-          ++stats_.programChanges;
-          setViewUniforms(resolve, v, settings);
-        }
-        setItemUniforms(resolve, v, item.matrix, *slots[slot].geometry);
-        bindTextures(state.textures, stats_);
-        if (GLint l = resolve.builtin(Builtin::TextureMask); l >= 0)
-          glUniform1i(l, state.textureMask);
-        for (const BoundUniform& u : state.uniforms) {
-          auto found = resolve.uniforms.find(u.uniform->name);
-          if (found != resolve.uniforms.end() && compatible(found->second.type, u.uniform->value))
-            setUniform(found->second.location, u.uniform->value);
-        }
-        deferred_->bindForResolve(slot, resolve, viewport);
-        if (bySlot) glStencilFunc(GL_EQUAL, GLint(slot + 1), 0xff);
-        glDrawArrays(GL_TRIANGLES, 0, 3);
-        deferred_->resolved(slot);
-        ++stats_.drawCalls;
-      }
-      deferred_->unbindResolve();
-      currentProgram = 0;
-      glDisable(GL_STENCIL_TEST);
-      glStencilMask(0xff);
-      glStencilFunc(GL_ALWAYS, 0, 0xff);
-      glEnable(GL_DEPTH_TEST);
-      glDepthFunc(GL_LESS);
-      glDepthMask(GL_TRUE);
-      currentState = std::size_t(-1);
-    }
-  }
-
-  for (std::size_t index : prepared_->order) {
-    if (deferred[index]) continue;
-    const DrawItem& item = list_.items[index];
-    const PreparedState& state = prepared[item.state];
-    bind(item, state);
     const GlGeometry& geometry = geometries_->get(*item.geometry, frame_);
     if (!geometry.drawable) continue;
-    setItemUniforms(*state.program, v, item.matrix, geometry);
+    setItemUniforms(program, v, item.matrix, geometry);
     setConstantAttributes(geometry);
     glBindVertexArray(geometry.vao);
     for (const DrawCommand& draw : geometry.draws) {

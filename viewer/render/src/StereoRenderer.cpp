@@ -169,9 +169,17 @@ void StereoRenderer::render(Renderer& renderer, const sg::Node& scene, const Vie
     case StereoMode::SideBySide:
     case StereoMode::OverUnder:
       Renderer::clear(viewport, camera.clearColor);
-      for (Eye eye : {Eye::Left, Eye::Right}) {
-        const glm::ivec4 area = eyeViewport(mode, eye, viewport);
-        draw(eye, area);
+      {
+        // The halves do not overlap: both eyes in one call, so that deferred shading runs each
+        // pass for both.
+        std::vector<Renderer::View> views;
+        for (Eye eye : {Eye::Left, Eye::Right}) {
+          const glm::ivec4 area = eyeViewport(mode, eye, viewport);
+          const EyeMatrices m =
+              cameras.eye(eye, aspectOf(settings.splitOwnAspect ? area : viewport));
+          views.push_back({m.view, m.projection, area});
+        }
+        renderer.drawViews(views);
       }
       break;
     case StereoMode::Interlaced:

@@ -42,6 +42,12 @@ struct DeferredUniform {
   static constexpr const char* kStride = "hes_DeferredStride";      // int, vec4s per vertex
   static constexpr const char* kOrigin = "hes_DeferredOrigin";      // ivec2, viewport corner
   static constexpr const char* kSize = "hes_DeferredViewport";      // vec2, viewport size
+  // ivec2: the window pixel at the id texture's (0, 0): the viewport's corner when the texture
+  // is the viewport's size, (0, 0) when it is the target framebuffer's.
+  static constexpr const char* kIdOrigin = "hes_DeferredIdOrigin";
+  // uint: the mesh's triangles; a larger id (another mesh's, or an earlier frame's, read by a
+  // 2x2 quad's helper pixel beside the mesh) is taken for none.
+  static constexpr const char* kTriangles = "hes_DeferredTriangles";
 };
 
 // The plan, or nothing (with the reason in `whyNot`) when the program cannot be shaded that way:

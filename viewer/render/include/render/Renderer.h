@@ -87,13 +87,25 @@ class Renderer {
   // beginFrame walks the scene into the draw list and binds its states' programs and textures;
   // drawView draws that list with a view and projection into a viewport (no clear), as often as
   // asked; endFrame frees GL objects unseen for maxIdleFrames. The caller owns colour masks,
-  // stencil and draw buffers between the calls. A view shaded deferred replaces the viewport's
-  // depth and stencil with its meshes', so it expects them cleared, as every caller here does.
+  // stencil and draw buffers between the calls. A view shaded deferred expects the viewport's
+  // stencil 0 and leaves it so (it marks its meshes' pixels there while it draws them); drawn
+  // into a window's framebuffer, it replaces the viewport's depth with its meshes', so it
+  // expects depth cleared too. Renderer::clear does both, as every caller here uses it.
   void beginFrame(const sg::Node& scene);
   void drawView(const glm::dmat4& view, const glm::dmat4& projection, const glm::ivec4& viewport);
+  // Several views at once, as drawView each in turn gives, into viewports that do not overlap
+  // (side-by-side and over-under stereo). Deferred shading then runs each of its passes for
+  // every view before the next pass: a software rasteriser works through each pass's views
+  // together, while the caller's thread prepares the next.
+  struct View {
+    glm::dmat4 view{1.0};
+    glm::dmat4 projection{1.0};
+    glm::ivec4 viewport{0};
+  };
+  void drawViews(const std::vector<View>& views);
   void endFrame();
-  // Clears colour and/or depth inside the viewport only (a scissored clear), under the colour
-  // mask in force.
+  // Clears colour and/or depth and stencil inside the viewport only (a scissored clear), under
+  // the colour mask in force.
   static void clear(const glm::ivec4& viewport, const glm::vec4& color, bool clearColor = true,
                     bool clearDepth = true);
   // Waits for the GL to finish the frame (for honest frame times).
@@ -120,6 +132,10 @@ class Renderer {
  private:
   explicit Renderer(ShaderLibrary shaders);
   struct PreparedFrame;  // the draw list turned into GL names and a draw order
+  // Captures, draws and shades the deferred items for every view (one when the views cannot
+  // share the passes); marks them in `deferred` for the forward pass to skip.
+  void drawDeferred(const std::vector<View>& views, std::vector<bool>& deferred);
+  void drawForward(const View& view, const std::vector<bool>& deferred);
 
   std::unique_ptr<ProgramCache> programs_;
   std::unique_ptr<GeometryCache> geometries_;
