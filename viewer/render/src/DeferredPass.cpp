@@ -40,7 +40,6 @@ DeferredPass::~DeferredPass() {
     if (c.texture) glDeleteTextures(1, &c.texture);
     if (c.indexTexture) glDeleteTextures(1, &c.indexTexture);
     if (c.buffer) glDeleteBuffers(1, &c.buffer);
-    if (c.vao) glDeleteVertexArrays(1, &c.vao);
   }
   for (Ids* ids : {&own_, &directIds_}) {
     if (ids->framebuffer) glDeleteFramebuffers(1, &ids->framebuffer);
@@ -73,7 +72,11 @@ bool DeferredPass::initialize() {
   GLint ok = GL_FALSE;
   glGetProgramiv(idProgram_, GL_LINK_STATUS, &ok);
   if (ok != GL_TRUE) return false;
-  triangleBase_ = glGetUniformLocation(idProgram_, "hes_TriangleBase");
+  idStride_ = glGetUniformLocation(idProgram_, "hes_Stride");
+  glUseProgram(idProgram_);
+  glUniform1i(glGetUniformLocation(idProgram_, "hes_Vertices"), firstUnit_ + 1);
+  glUniform1i(glGetUniformLocation(idProgram_, "hes_Indices"), firstUnit_ + 2);
+  glUseProgram(0);
   glGenFramebuffers(1, &own_.framebuffer);
   glGenFramebuffers(1, &directIds_.framebuffer);
   glGenVertexArrays(1, &emptyVao_);
@@ -194,16 +197,7 @@ void DeferredPass::capture(std::size_t capture, const GlGeometry& geometry, int 
   glEndTransformFeedback();
   glDisable(GL_RASTERIZER_DISCARD);
   glBindBufferBase(GL_TRANSFORM_FEEDBACK_BUFFER, 0, 0);
-
-  // The triangle pass reads the clip positions at the start of each captured vertex.
-  if (!c.vao) glGenVertexArrays(1, &c.vao);
-  glBindVertexArray(c.vao);
-  glBindBuffer(GL_ARRAY_BUFFER, c.buffer);
-  glEnableVertexAttribArray(0);
-  glVertexAttribPointer(0, 4, GL_FLOAT, GL_FALSE, stride * 16, nullptr);
-  glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, geometry.indexBuffer);
   glBindVertexArray(0);
-  glBindBuffer(GL_ARRAY_BUFFER, 0);
   c.stride = stride;
   c.triangles = geometry.triangles;
   if (c.indexBuffer != geometry.indexBuffer || !c.indexTexture) {
@@ -243,12 +237,17 @@ void DeferredPass::drawTriangles(const std::vector<Slot>& slots, std::size_t fir
     const GlGeometry& g = *slots[slot].geometry;
     applyFaceCulling(slots[slot].culling);
     glStencilFunc(GL_ALWAYS, GLint(slot + 1), 0xff);
-    glBindVertexArray(current(firstCapture + slot).vao);
-    for (const DrawCommand& draw : g.draws) {
-      glUniform1ui(triangleBase_, GLuint(draw.byteOffset / sizeof(std::uint32_t) / 3));
-      glDrawElements(GL_TRIANGLES, draw.count, GL_UNSIGNED_INT,
-                     reinterpret_cast<const void*>(draw.byteOffset));
-    }
+    const Capture& c = current(firstCapture + slot);
+    glActiveTexture(GL_TEXTURE0 + GLenum(firstUnit_ + 1));
+    glBindTexture(GL_TEXTURE_BUFFER, c.texture);
+    glActiveTexture(GL_TEXTURE0 + GLenum(firstUnit_ + 2));
+    glBindTexture(GL_TEXTURE_BUFFER, c.indexTexture);
+    glActiveTexture(GL_TEXTURE0);
+    glUniform1i(idStride_, c.stride);
+    glBindVertexArray(emptyVao_);
+    // Not indexed: each vertex looks its index up, and its triangle is gl_VertexID / 3.
+    for (const DrawCommand& draw : g.draws)
+      glDrawArrays(GL_TRIANGLES, GLint(draw.byteOffset / sizeof(std::uint32_t)), draw.count);
   }
   applyFaceCulling(sg::FaceCulling::Off);
   glBindVertexArray(0);

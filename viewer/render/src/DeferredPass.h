@@ -85,9 +85,8 @@ class DeferredPass {
   struct Capture {
     GLuint buffer = 0;
     GLuint texture = 0;       // a sampler buffer over `buffer`, RGBA32F
-    GLuint vao = 0;           // the captured clip positions and the geometry's index buffer
     GLuint indexTexture = 0;  // a sampler buffer over the geometry's index buffer, R32UI
-    GLuint indexBuffer = 0;   // the index buffer that indexTexture and vao show
+    GLuint indexBuffer = 0;   // the index buffer that indexTexture shows
     std::size_t bytes = 0;
     int stride = 0;
     std::uint64_t triangles = 0;
@@ -116,7 +115,7 @@ class DeferredPass {
 
   GLuint idProgram_ = 0;
   GLuint emptyVao_ = 0;
-  GLint triangleBase_ = -1;
+  GLint idStride_ = -1;
   Ids own_;
   Ids directIds_;
   bool direct_ = false;

@@ -102,15 +102,25 @@ void main() {
 }
 )";
 
+// The triangle pass draws a mesh's triangles unindexed, each vertex fetching its captured clip
+// position through the index buffer, so that gl_VertexID / 3 is the triangle: gl_PrimitiveID
+// costs llvmpipe a primitive-assembly stage that copies every triangle's vertices (a third of
+// the pass's time on the liver).
 const char* const kDeferredIdVertex = R"(#version 330 core
-layout(location = 0) in vec4 hes_ClipPosition;
-void main() { gl_Position = hes_ClipPosition; }
+uniform usamplerBuffer hes_Indices;
+uniform samplerBuffer hes_Vertices;
+uniform int hes_Stride;
+flat out uint hes_Triangle;
+void main() {
+  gl_Position = texelFetch(hes_Vertices, int(texelFetch(hes_Indices, gl_VertexID).r) * hes_Stride);
+  hes_Triangle = uint(gl_VertexID / 3) + 1u;
+}
 )";
 
 const char* const kDeferredIdFragment = R"(#version 330 core
-uniform uint hes_TriangleBase;
+flat in uint hes_Triangle;
 out uint hes_Id;
-void main() { hes_Id = hes_TriangleBase + uint(gl_PrimitiveID) + 1u; }
+void main() { hes_Id = hes_Triangle; }
 )";
 
 std::optional<DeferredShaderPlan> planDeferredShading(std::string_view vertexSource,

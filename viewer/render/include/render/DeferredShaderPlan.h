@@ -60,8 +60,9 @@ std::optional<DeferredShaderPlan> planDeferredShading(std::string_view vertexSou
 
 // The vertex shader of every resolve pass: one triangle over the viewport at the far plane.
 extern const char* const kDeferredResolveVertex;
-// The shaders of the triangle pass: clip positions from the captured buffer (attribute 0), and
-// hes_TriangleBase + gl_PrimitiveID + 1 written as the pixel's id.
+// The shaders of the triangle pass, drawn unindexed: each vertex's clip position fetched from
+// the captured buffer (hes_Vertices, hes_Stride) through the index buffer (hes_Indices), and
+// gl_VertexID / 3 + 1 written as the pixel's id.
 extern const char* const kDeferredIdVertex;
 extern const char* const kDeferredIdFragment;
 
