@@ -37,6 +37,7 @@ GLuint compile(GLenum stage, const char* source) {
 DeferredPass::~DeferredPass() {
   for (Capture& c : captures_) {
     if (c.readers) glDeleteSync(c.readers);
+    if (c.vao) glDeleteVertexArrays(1, &c.vao);
     if (c.texture) glDeleteTextures(1, &c.texture);
     if (c.indexTexture) glDeleteTextures(1, &c.indexTexture);
     if (c.buffer) glDeleteBuffers(1, &c.buffer);
@@ -75,7 +76,6 @@ bool DeferredPass::initialize() {
   idStride_ = glGetUniformLocation(idProgram_, "hes_Stride");
   glUseProgram(idProgram_);
   glUniform1i(glGetUniformLocation(idProgram_, "hes_Vertices"), firstUnit_ + 1);
-  glUniform1i(glGetUniformLocation(idProgram_, "hes_Indices"), firstUnit_ + 2);
   glUseProgram(0);
   glGenFramebuffers(1, &own_.framebuffer);
   glGenFramebuffers(1, &directIds_.framebuffer);
@@ -205,6 +205,14 @@ void DeferredPass::capture(std::size_t capture, const GlGeometry& geometry, int 
     glBindTexture(GL_TEXTURE_BUFFER, c.indexTexture);
     glTexBuffer(GL_TEXTURE_BUFFER, GL_R32UI, geometry.indexBuffer);
     c.indexBuffer = geometry.indexBuffer;
+    // The triangle pass reads the indices as a vertex attribute.
+    if (!c.vao) glGenVertexArrays(1, &c.vao);
+    glBindVertexArray(c.vao);
+    glBindBuffer(GL_ARRAY_BUFFER, geometry.indexBuffer);
+    glEnableVertexAttribArray(0);
+    glVertexAttribIPointer(0, 1, GL_UNSIGNED_INT, 0, nullptr);
+    glBindVertexArray(0);
+    glBindBuffer(GL_ARRAY_BUFFER, 0);
   }
   if (!c.texture) glGenTextures(1, &c.texture);
   glBindTexture(GL_TEXTURE_BUFFER, c.texture);
@@ -240,12 +248,10 @@ void DeferredPass::drawTriangles(const std::vector<Slot>& slots, std::size_t fir
     const Capture& c = current(firstCapture + slot);
     glActiveTexture(GL_TEXTURE0 + GLenum(firstUnit_ + 1));
     glBindTexture(GL_TEXTURE_BUFFER, c.texture);
-    glActiveTexture(GL_TEXTURE0 + GLenum(firstUnit_ + 2));
-    glBindTexture(GL_TEXTURE_BUFFER, c.indexTexture);
     glActiveTexture(GL_TEXTURE0);
     glUniform1i(idStride_, c.stride);
-    glBindVertexArray(emptyVao_);
-    // Not indexed: each vertex looks its index up, and its triangle is gl_VertexID / 3.
+    glBindVertexArray(c.vao);
+    // Not indexed: each vertex reads its index as an attribute; its triangle is gl_VertexID / 3.
     for (const DrawCommand& draw : g.draws)
       glDrawArrays(GL_TRIANGLES, GLint(draw.byteOffset / sizeof(std::uint32_t)), draw.count);
   }

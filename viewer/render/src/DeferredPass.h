@@ -86,7 +86,8 @@ class DeferredPass {
     GLuint buffer = 0;
     GLuint texture = 0;       // a sampler buffer over `buffer`, RGBA32F
     GLuint indexTexture = 0;  // a sampler buffer over the geometry's index buffer, R32UI
-    GLuint indexBuffer = 0;   // the index buffer that indexTexture shows
+    GLuint vao = 0;           // the index buffer as attribute 0, for the triangle pass
+    GLuint indexBuffer = 0;   // the index buffer that indexTexture and vao show
     std::size_t bytes = 0;
     int stride = 0;
     std::uint64_t triangles = 0;

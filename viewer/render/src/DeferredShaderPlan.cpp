@@ -102,17 +102,17 @@ void main() {
 }
 )";
 
-// The triangle pass draws a mesh's triangles unindexed, each vertex fetching its captured clip
-// position through the index buffer, so that gl_VertexID / 3 is the triangle: gl_PrimitiveID
-// costs llvmpipe a primitive-assembly stage that copies every triangle's vertices (a third of
-// the pass's time on the liver).
+// The triangle pass draws a mesh's triangles unindexed, the index buffer read as a vertex
+// attribute and each vertex fetching its captured clip position at that index, so that gl_VertexID
+// / 3 is the triangle: gl_PrimitiveID costs llvmpipe a primitive-assembly stage that copies every
+// triangle's vertices (a third of the pass's time on the liver).
 const char* const kDeferredIdVertex = R"(#version 330 core
-uniform usamplerBuffer hes_Indices;
+layout(location = 0) in uint hes_Index;
 uniform samplerBuffer hes_Vertices;
 uniform int hes_Stride;
 flat out uint hes_Triangle;
 void main() {
-  gl_Position = texelFetch(hes_Vertices, int(texelFetch(hes_Indices, gl_VertexID).r) * hes_Stride);
+  gl_Position = texelFetch(hes_Vertices, int(hes_Index) * hes_Stride);
   hes_Triangle = uint(gl_VertexID / 3) + 1u;
 }
 )";
