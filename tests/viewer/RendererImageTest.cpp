@@ -496,6 +496,30 @@ TEST_F(RendererImage, DeferredViewsRespectTheDepthTheyFind) {
   EXPECT_LT(hes_test::differentFraction(*together, *layered, 8), 0.01);
 }
 
+// A mesh drawn in several index ranges (primitive sets): each range's triangles are numbered
+// from where the range starts in the index buffer, so the resolve finds each pixel's own.
+TEST_F(RendererImage, DeferredShadingOfAMeshInSeveralPrimitiveSets) {
+  auto whole = hes_test::makeSphere(1.0, 96, 48);
+  auto split = hes_test::makeSphere(1.0, 96, 48);
+  const std::vector<std::uint32_t> all = split->primitives[0].indices;
+  const std::size_t cut = all.size() / 3 / 3 * 3;  // a third of the triangles, then the rest
+  split->primitives = {sg::PrimitiveSet::elements(sg::PrimitiveMode::Triangles,
+                                                  {all.begin(), all.begin() + long(cut)}),
+                       sg::PrimitiveSet::elements(sg::PrimitiveMode::Triangles,
+                                                  {all.begin() + long(cut), all.end()})};
+  split->dirty();
+  const auto camera = homeCamera(*whole);
+  renderer->settings.shading = hes::render::Shading::Forward;
+  auto forward = render(*whole, camera);
+  renderer->settings.shading = hes::render::Shading::Deferred;
+  auto deferred = render(*split, camera);
+  EXPECT_EQ(renderer->lastFrame().deferredItems, 1u);
+  EXPECT_GE(renderer->lastFrame().drawCalls, 2u);
+  EXPECT_LT(hes_test::differentFraction(*forward, *deferred, 8), 0.01);
+  EXPECT_NEAR(ImageMeasures::of(*deferred, kBlack).coverage,
+              ImageMeasures::of(*forward, kBlack).coverage, 0.002);
+}
+
 TEST_F(RendererImage, WhatDeferredShadingLeavesToTheForwardPass) {
   auto big = hes_test::makeSphere(1.0, 96, 48);
   const auto camera = homeCamera(*big);
